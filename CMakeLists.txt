@@ -1,0 +1,31 @@
+cmake_minimum_required(VERSION 3.16)
+project(ppo_tracking CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+# Core-only builds (no ROS): the sanitizer job, and anyone who only wants the
+# headless tools. The default is the full catkin package.
+option(PPO_TRACKING_CORE_ONLY "Build the ROS-agnostic core, its tools and unit tests only" OFF)
+option(PPO_TRACKING_NATIVE "Optimise for this machine's CPU (-march=native)" ON)
+option(PPO_TRACKING_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+include(cmake/compile_options.cmake)
+include(cmake/core.cmake)
+
+if(PPO_TRACKING_CORE_ONLY)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(cmake/unit_tests.cmake)
+  add_executable(ppo_tracking_unit_tests ${PPO_TRACKING_UNIT_TEST_SOURCES})
+  target_link_libraries(ppo_tracking_unit_tests ppo_tracking_core GTest::gtest_main)
+  ppo_tracking_target_options(ppo_tracking_unit_tests)
+  include(GoogleTest)
+  gtest_discover_tests(ppo_tracking_unit_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                       DISCOVERY_TIMEOUT 60)
+else()
+  include(cmake/ros.cmake)
+endif()

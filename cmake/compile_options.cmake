@@ -1,0 +1,15 @@
+# Warnings are errors for our own targets only (not for ROS' generated code).
+function(ppo_tracking_target_options target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Werror)
+  # GCC 12 reports a false "may be used uninitialized" inside its own AVX-512
+  # intrinsics when Eigen is compiled with -march=native (GCC bug 105593).
+  target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized)
+  if(PPO_TRACKING_NATIVE)
+    target_compile_options(${target} PRIVATE -march=native)
+  endif()
+  if(PPO_TRACKING_SANITIZE)
+    target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer
+                                             -fno-sanitize-recover=all)
+    target_link_options(${target} PRIVATE -fsanitize=address,undefined)
+  endif()
+endfunction()

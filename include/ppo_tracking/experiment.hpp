@@ -1,0 +1,68 @@
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "ppo_tracking/argument.hpp"
+#include "ppo_tracking/drive_train.hpp"
+#include "ppo_tracking/reference.hpp"
+#include "ppo_tracking/tracking_environment.hpp"
+
+namespace ppo_tracking {
+
+struct PlantConfig {
+  DriveTrainParameters drive_train;
+  ArgumentCentring operating_point;
+};
+
+// Training, evaluation and test references come from disjoint seeds.
+struct ExperimentSeeds {
+  std::uint64_t training = 0;    // episode e of every run: reference (training, e)
+  std::uint64_t evaluation = 0;  // run r: reference (evaluation, r)
+  std::uint64_t test = 0;        // test reference i: (test, i), shared by all rows
+};
+
+struct ExperimentConfig {
+  std::string name;
+  ReferenceConfig reference;
+  double reward_beta = 0.0;
+  LagOptions lag;
+  ExperimentSeeds seeds;
+  int training_references = 2000;
+  int test_references = 100;
+};
+
+// Loaders validate every key (ConfigError names file, line and key).
+PlantConfig loadPlantConfig(const std::string& path);
+ExperimentConfig loadExperimentConfig(const std::string& path);
+
+// One experiment ready to run: plant, reference class and the three
+// reference sets.
+class Experiment {
+ public:
+  Experiment(PlantConfig plant, ExperimentConfig config);
+
+  // `experiment` is a name (config_dir/experiments/<name>.yaml) or a path to
+  // a YAML file; the plant comes from config_dir/plant.yaml.
+  static Experiment load(const std::string& config_dir, const std::string& experiment);
+
+  const PlantConfig& plant() const { return plant_; }
+  const ExperimentConfig& config() const { return config_; }
+  const std::string& name() const { return config_.name; }
+  const ReferenceClass& referenceClass() const { return *references_; }
+
+  Reference trainingReference(int episode) const;
+  Reference evaluationReference(int run) const;
+  std::vector<Reference> trainingReferences() const;
+  std::vector<Reference> testReferences() const;
+  TrackingEnvironment makeEnvironment() const;
+
+ private:
+  PlantConfig plant_;
+  ExperimentConfig config_;
+  std::shared_ptr<const ReferenceClass> references_;
+};
+
+}  // namespace ppo_tracking

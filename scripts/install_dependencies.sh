@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages the package needs. Idempotent: packages
+# already present are skipped, so a second run only checks.
+set -euo pipefail
+
+packages=(
+  build-essential cmake
+  catkin ros-core-dev python3-rostest python3-rosbag python3-rostopic python3-roslaunch rosout
+  ros-std-msgs libstd-msgs-dev ros-rosgraph-msgs libros-rosgraph-msgs-dev libnodeletlib-dev
+  libeigen3-dev libceres-dev libgtest-dev
+  python3-matplotlib python3-numpy python3-yaml python3-torch
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install_dependencies: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+echo "install_dependencies: installing ${missing[*]}"
+sudo_cmd=()
+[ "$(id -u)" -eq 0 ] || sudo_cmd=(sudo)
+export DEBIAN_FRONTEND=noninteractive
+"${sudo_cmd[@]}" apt-get update -qq
+"${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"

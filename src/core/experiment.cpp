@@ -1,0 +1,110 @@
+#include "ppo_tracking/experiment.hpp"
+
+#include <filesystem>
+#include <stdexcept>
+
+#include "ppo_tracking/config_section.hpp"
+
+namespace ppo_tracking {
+
+PlantConfig loadPlantConfig(const std::string& path) {
+  ConfigSection plant = ConfigSection::fromFile(path, "plant");
+  PlantConfig c;
+  DriveTrainParameters& d = c.drive_train;
+  d.input_inertia = plant.number("input_inertia", Range::positive());
+  d.output_inertia = plant.number("output_inertia", Range::positive());
+  d.transmission_ratio = plant.number("transmission_ratio", Range::positive());
+  d.input_torque = plant.number("input_torque", Range::nonNegative());
+  d.output_damping = plant.number("output_damping", Range::positive());
+  d.time_step = plant.number("time_step", Range::positive());
+  d.initial_slip = plant.number("initial_slip", Range::any());
+  ConfigSection operating_point = plant.section("operating_point");
+  c.operating_point.input_speed = operating_point.number("input_speed", Range::any());
+  c.operating_point.output_speed = operating_point.number("output_speed", Range::any());
+  operating_point.finish();
+  plant.finish();
+  return c;
+}
+
+ExperimentConfig loadExperimentConfig(const std::string& path) {
+  ConfigSection experiment = ConfigSection::fromFile(path, "experiment");
+  ExperimentConfig c;
+  c.name = experiment.text("name");
+
+  ConfigSection reference = experiment.section("reference");
+  ReferenceConfig& r = c.reference;
+  r.class_name = reference.choice("class", {"smooth", "offsets", "discontinuities", "csv"});
+  if (r.class_name == "csv") {
+    r.csv_path = reference.text("csv_path");
+    if (std::filesystem::path(r.csv_path).is_relative())
+      r.csv_path = (std::filesystem::path(path).parent_path() / r.csv_path).string();
+  } else {
+    r.steps = static_cast<int>(reference.integer("steps", 1, 1000000));
+    r.knots = static_cast<int>(reference.integer("knots", 4, r.steps + 1));
+    r.knot_amplitude = reference.number("knot_amplitude", Range::nonNegative());
+    r.offsets = reference.numbers("offsets", Range::any());
+  }
+  if (r.class_name == "discontinuities") {
+    r.min_jumps = static_cast<int>(reference.integer("min_jumps", 0, r.steps - 1));
+    r.max_jumps = static_cast<int>(reference.integer("max_jumps", r.min_jumps, r.steps - 1));
+    r.jump_amplitude = reference.number("jump_amplitude", Range::nonNegative());
+  }
+  reference.finish();
+
+  c.reward_beta = experiment.number("reward_beta", Range::nonNegative());
+  ConfigSection lag = experiment.section("lag");
+  c.lag.enabled = lag.boolean("enabled");
+  c.lag.cutoff_frequency = lag.number("cutoff_frequency", Range::positive());
+  lag.finish();
+
+  ConfigSection seeds = experiment.section("seeds");
+  c.seeds.training = seeds.seed("training");
+  c.seeds.evaluation = seeds.seed("evaluation");
+  c.seeds.test = seeds.seed("test");
+  if (c.seeds.training == c.seeds.evaluation || c.seeds.training == c.seeds.test ||
+      c.seeds.evaluation == c.seeds.test)
+    seeds.fail("test", "training, evaluation and test seeds must differ");
+  seeds.finish();
+
+  c.training_references = static_cast<int>(experiment.integer("training_references", 1, 1000000));
+  c.test_references = static_cast<int>(experiment.integer("test_references", 1, 1000000));
+  experiment.finish();
+  return c;
+}
+
+Experiment::Experiment(PlantConfig plant, ExperimentConfig config)
+    : plant_(std::move(plant)),
+      config_(std::move(config)),
+      references_(makeReferenceClass(config_.reference, plant_.drive_train.time_step)) {}
+
+Experiment Experiment::load(const std::string& config_dir, const std::string& experiment) {
+  const bool is_path = experiment.find('/') != std::string::npos ||
+                       std::filesystem::path(experiment).extension() == ".yaml";
+  const std::string path =
+      is_path ? experiment : config_dir + "/experiments/" + experiment + ".yaml";
+  if (!std::filesystem::exists(path))
+    throw std::invalid_argument("unknown experiment '" + experiment + "': no file " + path);
+  return Experiment(loadPlantConfig(config_dir + "/plant.yaml"), loadExperimentConfig(path));
+}
+
+Reference Experiment::trainingReference(int episode) const {
+  return references_->generate(config_.seeds.training, episode);
+}
+
+Reference Experiment::evaluationReference(int run) const {
+  return references_->generate(config_.seeds.evaluation, run);
+}
+
+std::vector<Reference> Experiment::trainingReferences() const {
+  return generateReferences(*references_, config_.seeds.training, config_.training_references);
+}
+
+std::vector<Reference> Experiment::testReferences() const {
+  return generateReferences(*references_, config_.seeds.test, config_.test_references);
+}
+
+TrackingEnvironment Experiment::makeEnvironment() const {
+  return TrackingEnvironment(plant_.drive_train, config_.lag, config_.reward_beta);
+}
+
+}  // namespace ppo_tracking
