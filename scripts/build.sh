@@ -1,0 +1,11 @@
+#!/usr/bin/env bash
+# Builds the package in a catkin workspace under build/ws (the package is
+# linked into its src/), so the source tree stays clean.
+set -eo pipefail
+export PATH=/usr/bin:$PATH
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+ws="$root/build/ws"
+mkdir -p "$ws/src"
+touch "$root/build/CATKIN_IGNORE"
+ln -sfn "$root" "$ws/src/ppo_tracking"
+catkin_make -C "$ws" -DCMAKE_BUILD_TYPE=Release "$@"
