@@ -35,9 +35,14 @@ class ConfigSection {
  public:
   ConfigSection(std::shared_ptr<const YamlNode> document, std::string source);
 
+  // The whole document of a YAML file (its top-level mapping).
+  static ConfigSection openFile(const std::string& path);
+  // The mapping under `root_key` of a file that holds nothing else.
   static ConfigSection fromFile(const std::string& path, const std::string& root_key);
 
   bool has(const std::string& key) const;
+  // The keys of this mapping in file order.
+  std::vector<std::string> keys() const;
   double number(const std::string& key, Range range);
   long integer(const std::string& key, long min, long max);
   std::uint64_t seed(const std::string& key);

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
 
 namespace ppo_tracking {
 
@@ -14,6 +15,9 @@ struct DriveTrainParameters {
   double output_damping = 2.0;        // eta, Nms/rad
   double time_step = 0.01;            // dT, s
   double initial_slip = 108.8;        // w_in - theta w_out at k = 0, rad/s
+  // Largest capacity torque the clutch can apply (robustness studies; the
+  // paper's plant has none).
+  double capacity_limit = std::numeric_limits<double>::infinity();
 };
 
 // First-order lag (PT1) on the clutch torque, used in the discontinuity
@@ -62,9 +66,11 @@ class DriveTrain {
   T slip(const State& x) const { return x.input_speed - p_.transmission_ratio * x.output_speed; }
 
   // T_cl = T_cap sign(slip) for a requested capacity; the capacity is
-  // clamped to T_cap >= 0 (an exploring actor may request less).
+  // clamped to 0 <= T_cap (an exploring actor may request less) and to the
+  // capacity limit.
   T clutchTorque(const State& x, T requested_capacity) const {
-    const T capacity = requested_capacity > T(0) ? requested_capacity : T(0);
+    T capacity = requested_capacity > T(0) ? requested_capacity : T(0);
+    if (capacity > T(p_.capacity_limit)) capacity = T(p_.capacity_limit);
     const T s = slip(x);
     if (s > T(0)) return capacity;
     if (s < T(0)) return -capacity;

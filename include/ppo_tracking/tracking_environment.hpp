@@ -1,8 +1,10 @@
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "ppo_tracking/drive_train.hpp"
+#include "ppo_tracking/random.hpp"
 #include "ppo_tracking/reference.hpp"
 
 namespace ppo_tracking {
@@ -20,7 +22,13 @@ class TrackingEnvironment {
 
   void reset(const Reference& reference);
 
+  // Gaussian noise of std `noise` on the speeds controllers observe; episode
+  // i after this call draws from stream i of `seed`.
+  void setMeasurementNoise(double noise, std::uint64_t seed);
+
+  // The true state (reward, recording) and what a controller observes.
   const DriveTrainState<double>& state() const { return state_; }
+  const DriveTrainState<double>& observation() const { return observation_; }
   const DriveTrain<double>& driveTrain() const { return drive_train_; }
   const Reference& reference() const { return reference_; }
   double beta() const { return beta_; }
@@ -38,7 +46,14 @@ class TrackingEnvironment {
   double beta_;
   Reference reference_;
   DriveTrainState<double> state_;
+  DriveTrainState<double> observation_;
   int k_ = 0;
+  double noise_ = 0.0;
+  std::uint64_t noise_seed_ = 0;
+  std::uint64_t episodes_ = 0;
+  Random noise_random_{0};
+
+  void observe();
   std::vector<double> horizon_;
 };
 

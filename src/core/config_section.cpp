@@ -44,14 +44,18 @@ ConfigSection::ConfigSection(std::shared_ptr<const YamlNode> document, const Yam
                       (path_.empty() ? "document" : path_) + ": expected a mapping");
 }
 
-ConfigSection ConfigSection::fromFile(const std::string& path, const std::string& root_key) {
+ConfigSection ConfigSection::openFile(const std::string& path) {
   std::shared_ptr<const YamlNode> document;
   try {
     document = std::make_shared<const YamlNode>(loadYamlFile(path));
   } catch (const YamlError& error) {
     throw ConfigError(error.what());
   }
-  ConfigSection root(document, path);
+  return ConfigSection(document, path);
+}
+
+ConfigSection ConfigSection::fromFile(const std::string& path, const std::string& root_key) {
+  ConfigSection root = openFile(path);
   ConfigSection section = root.section(root_key);
   root.finish();
   return section;
@@ -68,6 +72,12 @@ void ConfigSection::fail(const std::string& key, const std::string& what) const 
 }
 
 bool ConfigSection::has(const std::string& key) const { return node_->find(key) != nullptr; }
+
+std::vector<std::string> ConfigSection::keys() const {
+  std::vector<std::string> names;
+  for (const auto& entry : node_->entries()) names.push_back(entry.first);
+  return names;
+}
 
 const YamlNode& ConfigSection::require(const std::string& key, YamlNode::Kind kind) {
   const YamlNode* value = node_->find(key);

@@ -12,7 +12,8 @@ double play(TrackingEnvironment& environment, Controller& controller, const Refe
   double sum = 0.0;
   while (!environment.finished()) {
     const double capacity =
-        controller.capacityTorque(environment.state(), environment.horizon(controller.horizon()));
+        controller.capacityTorque(environment.observation(),
+                                   environment.horizon(controller.horizon()));
     const StepOutcome outcome = environment.advance(capacity);
     record(capacity, outcome);
     sum += outcome.reward;

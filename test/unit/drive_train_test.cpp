@@ -54,6 +54,15 @@ TEST(DriveTrain, ClutchTorqueFollowsSignOfSlip) {
   EXPECT_EQ(plant.clutchTorque({200.0, 10.0, 0.0}, -5.0), 0.0);  // T_cap clamped at 0
 }
 
+TEST(DriveTrain, CapacityLimitClampsRequestedTorque) {
+  DriveTrainParameters limited = kPlant;
+  limited.capacity_limit = 25.0;
+  const DriveTrain<double> plant(limited, {});
+  EXPECT_EQ(plant.clutchTorque({200.0, 10.0, 0.0}, 30.0), 25.0);
+  EXPECT_EQ(plant.clutchTorque({100.0, 10.0, 0.0}, 30.0), -25.0);
+  EXPECT_EQ(plant.clutchTorque({200.0, 10.0, 0.0}, 10.0), 10.0);
+}
+
 TEST(DriveTrain, InputTorqueCapacityHoldsInputSpeed) {
   const DriveTrain<double> plant(kPlant, {});
   auto x = plant.initialState(209.0);
