@@ -18,8 +18,11 @@ struct RewardStatistics {
 
 RewardStatistics rewardStatistics(const std::vector<double>& rewards);
 
-// Episodic reward of `controller` on each reference.
+// Episodic reward of `controller` on each reference, on the experiment's
+// nominal plant or on a given environment.
 std::vector<double> scoreController(const Experiment& experiment, Controller& controller,
+                                    const std::vector<Reference>& references);
+std::vector<double> scoreController(TrackingEnvironment& environment, Controller& controller,
                                     const std::vector<Reference>& references);
 
 // One row of a results table: a controller's episodic rewards on the test

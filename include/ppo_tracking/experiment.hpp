@@ -7,6 +7,7 @@
 
 #include "ppo_tracking/argument.hpp"
 #include "ppo_tracking/drive_train.hpp"
+#include "ppo_tracking/plant_disturbance.hpp"
 #include "ppo_tracking/reference.hpp"
 #include "ppo_tracking/tracking_environment.hpp"
 
@@ -58,6 +59,9 @@ class Experiment {
   std::vector<Reference> trainingReferences() const;
   std::vector<Reference> testReferences() const;
   TrackingEnvironment makeEnvironment() const;
+  // The true plant departs from the nominal one; noise draws from `noise_seed`.
+  TrackingEnvironment makeEnvironment(const PlantDisturbance& disturbance,
+                                      std::uint64_t noise_seed) const;
 
  private:
   PlantConfig plant_;

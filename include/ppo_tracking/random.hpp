@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 
@@ -15,6 +16,15 @@ class Random {
   explicit Random(std::uint64_t seed, std::uint64_t stream = 0) {
     std::uint64_t s = seed ^ (0x9E3779B97F4A7C15ULL * (stream + 1));
     for (auto& word : state_) word = splitMix(s);
+  }
+
+  // The whole generator state, for checkpoints.
+  using State = std::array<std::uint64_t, 4>;
+  State state() const { return {state_[0], state_[1], state_[2], state_[3]}; }
+  static Random fromState(const State& state) {
+    Random random(0);
+    for (int i = 0; i < 4; ++i) random.state_[i] = state[i];
+    return random;
   }
 
   std::uint64_t next() {

@@ -24,6 +24,11 @@ RewardStatistics rewardStatistics(const std::vector<double>& rewards) {
 std::vector<double> scoreController(const Experiment& experiment, Controller& controller,
                                     const std::vector<Reference>& references) {
   TrackingEnvironment environment = experiment.makeEnvironment();
+  return scoreController(environment, controller, references);
+}
+
+std::vector<double> scoreController(TrackingEnvironment& environment, Controller& controller,
+                                    const std::vector<Reference>& references) {
   std::vector<double> rewards;
   rewards.reserve(references.size());
   for (const Reference& reference : references)

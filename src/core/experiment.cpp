@@ -107,4 +107,12 @@ TrackingEnvironment Experiment::makeEnvironment() const {
   return TrackingEnvironment(plant_.drive_train, config_.lag, config_.reward_beta);
 }
 
+TrackingEnvironment Experiment::makeEnvironment(const PlantDisturbance& disturbance,
+                                                std::uint64_t noise_seed) const {
+  TrackingEnvironment environment(disturbedPlant(plant_.drive_train, disturbance), config_.lag,
+                                  config_.reward_beta);
+  environment.setMeasurementNoise(disturbance.measurement_noise, noise_seed);
+  return environment;
+}
+
 }  // namespace ppo_tracking

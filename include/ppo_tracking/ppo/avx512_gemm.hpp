@@ -2,6 +2,8 @@
 
 #include <cstddef>
 
+#include "ppo_tracking/ppo/activation.hpp"
+
 namespace ppo_tracking {
 namespace avx512 {
 
@@ -18,10 +20,11 @@ struct Operand {
 };
 
 // c (rows x columns, column-major with leading dimension ldc) =
-//   op(a) (rows x depth) * op(b) (depth x columns) + bias (one per row, or nullptr).
-// Single-threaded; packing buffers grow on first use and are then reused.
+//   act(op(a) (rows x depth) * op(b) (depth x columns) + bias),
+// bias one value per row, or nullptr. Single-threaded; packing buffers grow
+// on first use and are then reused.
 void multiply(int rows, int columns, int depth, Operand a, Operand b, const float* bias,
-              float* c, std::ptrdiff_t ldc);
+              Activation activation, float* c, std::ptrdiff_t ldc);
 
 }  // namespace avx512
 }  // namespace ppo_tracking

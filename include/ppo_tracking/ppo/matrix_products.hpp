@@ -2,6 +2,8 @@
 
 #include <Eigen/Core>
 
+#include "ppo_tracking/ppo/activation.hpp"
+
 namespace ppo_tracking {
 
 // The three dense products of a network's forward and backward pass, into
@@ -15,13 +17,22 @@ struct MatrixProducts {
   using ConstRef = Eigen::Ref<const Matrix>;
   using Ref = Eigen::Ref<Matrix>;
 
-  // c = a b + bias (bias broadcast over columns; nullptr for none)
-  static void multiply(const ConstRef& a, const ConstRef& b, const Scalar* bias, Ref c);
+  // c = act(a b + bias): a layer's forward pass (bias broadcast over columns)
+  static void multiply(const ConstRef& a, const ConstRef& b, const Scalar* bias,
+                       Activation activation, Ref c);
   // c = a b^T
   static void multiplyByTransposed(const ConstRef& a, const ConstRef& b, Ref c);
   // c = a^T b
   static void multiplyTransposed(const ConstRef& a, const ConstRef& b, Ref c);
 };
+
+template <>
+void MatrixProducts<float>::multiply(const ConstRef& a, const ConstRef& b, const float* bias,
+                                     Activation activation, Ref c);
+template <>
+void MatrixProducts<float>::multiplyByTransposed(const ConstRef& a, const ConstRef& b, Ref c);
+template <>
+void MatrixProducts<float>::multiplyTransposed(const ConstRef& a, const ConstRef& b, Ref c);
 
 extern template struct MatrixProducts<float>;
 extern template struct MatrixProducts<double>;

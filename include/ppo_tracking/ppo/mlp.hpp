@@ -65,8 +65,9 @@ class Mlp {
   Eigen::Map<const Vector> bias(int layer) const;
 
   // Evaluates the network on the columns of `input` (inputs x n, n <=
-  // tape.maxColumns()) and records them in `tape`; `input` must outlive the
-  // matching backward(). Returns tape.output().
+  // tape.maxColumns()) and records them in `tape`. `input` must be a matrix,
+  // map or block that outlives the matching backward() (an expression would
+  // be evaluated into a temporary that dies here). Returns tape.output().
   typename MlpTape<Scalar>::ConstBlock forward(const ConstMatrixRef& input,
                                                MlpTape<Scalar>& tape) const;
 

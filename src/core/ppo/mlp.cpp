@@ -3,52 +3,12 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
+#include "ppo_tracking/ppo/activation_functions.hpp"
 #include "ppo_tracking/ppo/matrix_products.hpp"
 
 namespace ppo_tracking {
-
-namespace {
-
-// In place: z <- act(z).
-template <typename Block>
-void activate(Activation activation, Block z) {
-  switch (activation) {
-    case Activation::Tanh:
-      z.array() = z.array().tanh();
-      break;
-    case Activation::Relu:
-      z = z.cwiseMax(0);
-      break;
-    case Activation::NegativeRelu:
-      z = (-z).cwiseMin(0);  // -relu(z) without producing -0
-      break;
-    case Activation::Linear:
-      break;
-  }
-}
-
-// In place: delta <- delta * act'(z), with act'(z) recovered from the
-// layer's output a = act(z), so the forward pass need not keep z.
-template <typename ConstBlock, typename Block>
-void multiplyByDerivative(Activation activation, const ConstBlock& a, Block delta) {
-  using Scalar = typename Block::Scalar;
-  switch (activation) {
-    case Activation::Tanh:
-      delta.array() *= Scalar(1) - a.array().square();
-      break;
-    case Activation::Relu:
-      delta = (a.array() > 0).select(delta, Scalar(0));
-      break;
-    case Activation::NegativeRelu:
-      delta = (a.array() < 0).select(-delta, Scalar(0));
-      break;
-    case Activation::Linear:
-      break;
-  }
-}
-
-}  // namespace
 
 template <typename Scalar>
 MlpTape<Scalar>::MlpTape(const MlpShape& shape, int max_columns) : max_columns_(max_columns) {
@@ -109,17 +69,17 @@ typename MlpTape<Scalar>::ConstBlock Mlp<Scalar>::forward(const ConstMatrixRef& 
                                 " with a tape of " + std::to_string(tape.max_columns_) +
                                 " columns");
   tape.columns_ = n;
-  new (&tape.input_) typename MlpTape<Scalar>::InputMap(
-      input.data(), input.rows(), n, Eigen::OuterStride<>(input.outerStride()));
+  new (&tape.input_) typename MlpTape<Scalar>::InputMap(input.data(), input.rows(), n,
+                                                        Eigen::OuterStride<>(input.outerStride()));
   for (int l = 0; l < shape_.layers(); ++l) {
     auto output = tape.activations_[l].leftCols(n);
     if (l == 0) {
-      MatrixProducts<Scalar>::multiply(weight(l), tape.input_, bias(l).data(), output);
+      MatrixProducts<Scalar>::multiply(weight(l), tape.input_, bias(l).data(),
+                                       shape_.activations[l], output);
     } else {
       MatrixProducts<Scalar>::multiply(weight(l), tape.activations_[l - 1].leftCols(n),
-                                       bias(l).data(), output);
+                                       bias(l).data(), shape_.activations[l], output);
     }
-    activate(shape_.activations[l], output);
   }
   return tape.output();
 }

@@ -1,0 +1,68 @@
+#pragma once
+
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+#include "ppo_tracking/argument.hpp"
+#include "ppo_tracking/ppo/mlp.hpp"
+
+namespace ppo_tracking {
+
+// A trained policy as saved: the argument it reads, actor (+ log std) and critic.
+struct PolicyWeights {
+  ArgumentKind argument_kind;
+  int horizon;
+  ArgumentCentring centring;
+  Mlp<float> actor;
+  float log_std;
+  Mlp<float> critic;
+};
+
+// What the caller needs a weights file to hold; shapes only checked if given.
+struct WeightsExpectation {
+  ArgumentKind argument_kind;
+  int horizon;
+  int dimension;
+  std::optional<MlpShape> actor_shape;
+  std::optional<MlpShape> critic_shape;
+};
+
+class WeightsFileError : public std::runtime_error {
+ public:
+  enum class Reason {
+    Unreadable,
+    BadMagic,
+    UnsupportedVersion,
+    Truncated,
+    BadChecksum,
+    Malformed,
+    Mismatch
+  };
+  WeightsFileError(Reason reason, const std::string& message)
+      : std::runtime_error(message), reason_(reason) {}
+  Reason reason() const { return reason_; }
+
+ private:
+  Reason reason_;
+};
+
+// Binary, little-endian, versioned:
+//   "PPOTRKWT" | u32 version | u64 payload bytes | payload | u64 FNV-1a-64 of payload
+//   payload: i32 argument kind, i32 horizon, f64 centring (input, output speed),
+//            actor network, f32 log std, critic network;
+//   network: i32 layers, per layer (i32 inputs, i32 outputs, i32 activation),
+//            u64 parameter count, f32 parameters (Mlp::parameters() order).
+constexpr std::uint32_t kWeightsFileVersion = 1;
+
+// Written atomically (temporary file, then rename). Throws std::runtime_error.
+void writeWeightsFile(const std::string& path, const PolicyWeights& weights);
+
+// Throws WeightsFileError saying what is wrong, naming the file.
+PolicyWeights readWeightsFile(const std::string& path,
+                              const std::optional<WeightsExpectation>& expected = std::nullopt);
+
+// "CPPO", "GPPO3", "RPPO1"
+std::string argumentName(ArgumentKind kind, int horizon);
+
+}  // namespace ppo_tracking

@@ -1,0 +1,54 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "ppo_tracking/training/ppo_config.hpp"
+#include "ppo_tracking/training/training_run.hpp"
+
+namespace ppo_tracking {
+
+// The files of one run, in results/<experiment>/<ARGUMENT>/run_<NN>/.
+struct RunFiles {
+  explicit RunFiles(std::string directory) : directory(std::move(directory)) {}
+
+  std::string directory;
+  std::string curve() const { return directory + "/curve.csv"; }
+  std::string test() const { return directory + "/test.json"; }
+  std::string bestWeights() const { return directory + "/best.weights"; }
+  std::string lastWeights() const { return directory + "/last.weights"; }
+  std::string config() const { return directory + "/config.yaml"; }
+  std::string checkpoint() const { return directory + "/checkpoint.bin"; }
+
+  // A run is finished once its test results exist (written last).
+  bool finished() const;
+};
+
+std::string runDirectory(const std::string& results, const std::string& experiment,
+                         const std::string& argument, int run);
+
+// curve.csv: episode,training_reward,evaluation_reward (empty when not evaluated).
+void writeCurve(const std::string& path, const std::vector<CurvePoint>& curve);
+
+struct RunSummary {
+  std::string experiment;
+  std::string argument;
+  int run = 0;
+  int episodes = 0;
+  long epochs = 0;
+  double untrained_evaluation = 0.0;
+  int best_episode = 0;
+  double best_evaluation = 0.0;
+  double seconds = 0.0;
+  std::vector<double> test_rewards;
+};
+
+void writeRunSummary(const std::string& path, const RunSummary& summary);
+
+// The configuration a run used, as YAML: the plant and experiment files as
+// loaded, and the PPO hyper-parameters and protocol from the structs (so
+// command-line overrides are recorded too).
+std::string describeConfig(const std::string& plant_yaml, const std::string& experiment_yaml,
+                           const PpoConfig& config);
+
+}  // namespace ppo_tracking

@@ -1,0 +1,84 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "ppo_tracking/argument.hpp"
+#include "ppo_tracking/experiment.hpp"
+#include "ppo_tracking/ppo/ppo_agent.hpp"
+#include "ppo_tracking/ppo/replay_buffer.hpp"
+#include "ppo_tracking/ppo/weights_file.hpp"
+#include "ppo_tracking/random.hpp"
+#include "ppo_tracking/training/ppo_config.hpp"
+
+namespace ppo_tracking {
+
+struct CurvePoint {
+  int episode = 0;  // 1-based: the episode just played
+  double training_reward = 0.0;
+  double evaluation_reward = std::numeric_limits<double>::quiet_NaN();  // every n-th only
+};
+
+// One independent run of the paper's simulation procedure for one argument
+// layout: per episode a fresh training reference, K exploring steps into the
+// replay buffer, then the update epochs; every n-th episode the mean action
+// is scored on the run's evaluation reference and the best actor is kept.
+// Everything a run draws comes from (training.seed, run).
+class TrainingRun {
+ public:
+  TrainingRun(const Experiment& experiment, ArgumentLayout layout, const PpoConfig& config,
+              int run);
+
+  int run() const { return run_; }
+  int episodesDone() const { return episodes_done_; }
+  bool trainingDone() const { return episodes_done_ >= config_.training.episodes; }
+  const std::vector<CurvePoint>& curve() const { return curve_; }
+  double untrainedEvaluation() const { return untrained_evaluation_; }
+  int bestEpisode() const { return best_episode_; }
+  double bestEvaluation() const { return best_evaluation_; }
+  long epochs() const { return agent_.epochs(); }
+  const ArgumentLayout& layout() const { return layout_; }
+
+  // Plays one episode and its update epochs (and the evaluation when due).
+  void trainEpisode();
+
+  // Episodic reward of the mean action of the current actor on `reference`.
+  double evaluate(const Reference& reference);
+
+  // The best actor (and its critic) so far, and the current ones.
+  PolicyWeights bestWeights() const { return best_; }
+  PolicyWeights currentWeights() const;
+
+  // Scores the best actor on the experiment's test references.
+  std::vector<double> testRewards() const;
+
+  // Complete state for an exact resume (agent, optimisers, buffer, random
+  // streams, best actor, curve).
+  void saveCheckpoint(const std::string& path) const;
+  void loadCheckpoint(const std::string& path);
+
+ private:
+  void buildArgument(TrackingEnvironment& environment, Eigen::VectorXf& out);
+
+  const Experiment& experiment_;
+  ArgumentLayout layout_;
+  PpoConfig config_;
+  int run_;
+  TrackingEnvironment environment_;
+  PpoAgent agent_;
+  ReplayBuffer buffer_;
+  Random random_;
+  Eigen::VectorXf argument_;
+  Eigen::VectorXf next_argument_;
+  int episodes_done_ = 0;
+  std::vector<CurvePoint> curve_;
+  double untrained_evaluation_ = 0.0;
+  double best_evaluation_ = -std::numeric_limits<double>::infinity();
+  int best_episode_ = 0;
+  PolicyWeights best_;
+};
+
+}  // namespace ppo_tracking

@@ -1,0 +1,58 @@
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "ppo_tracking/training/ppo_config.hpp"
+
+namespace ppo_tracking {
+
+struct TrainingJob {
+  std::string experiment;  // name in config/experiments/
+  std::string argument;    // CPPO, GPPO<N>, RPPO<N>
+  int run = 0;
+};
+
+// The paper's evaluation: CPPO, GPPO1, RPPO1 on smooth references; CPPO,
+// GPPO1, GPPO3, RPPO1, RPPO3 on discontinuities; CPPO, GPPO1, RPPO1 on
+// offsets; `runs` runs each.
+std::vector<TrainingJob> paperPlan(int runs);
+
+// Jobs i, i + n, i + 2n, ... of the list (shard "i/n", 1-based i).
+std::vector<TrainingJob> selectShard(const std::vector<TrainingJob>& jobs, int shard, int shards);
+
+struct SweepOptions {
+  std::string config_dir;
+  std::string results_dir = "results";
+  PpoConfig config;
+  int jobs = 1;  // runs trained at the same time, one thread each
+};
+
+struct SweepProgress {
+  const TrainingJob* job;
+  int episode;
+  int episodes;
+  double training_reward;
+  double evaluation_reward;  // latest evaluation
+  double best_evaluation;
+  double epochs_per_second;  // of this run
+  double run_eta_seconds;
+  int runs_done;
+  int runs_total;
+  double sweep_eta_seconds;
+};
+
+// Trains every job that is not finished yet: finished runs (their test
+// results exist) are skipped, interrupted runs resume from their last
+// checkpoint and end with the numbers of an uninterrupted run. Each run
+// writes its files under results_dir (see run_files.hpp). `report` is
+// called from the worker threads, one call at a time.
+void runSweep(const std::vector<TrainingJob>& jobs, const SweepOptions& options,
+              const std::function<void(const SweepProgress&)>& report);
+
+// Trains or resumes one run to its end (used by runSweep and by tests).
+void trainRun(const TrainingJob& job, const SweepOptions& options,
+              const std::function<void(int episode, const class TrainingRun&)>& after_episode);
+
+}  // namespace ppo_tracking

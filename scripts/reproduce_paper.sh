@@ -1,0 +1,81 @@
+#!/usr/bin/env bash
+# Reproduces the paper's evaluation end to end (see docs/reproduction.md):
+# PI fits, the 11 PPO rows x RUNS runs, PI and oracle rows, tracking traces,
+# the generalisation matrix, the robustness study, then tables and figures
+# in docs/results/. Resumable: finished runs are skipped.
+#   RUNS (15), JOBS (nproc), SHARD (1/1), EPISODES (from config/ppo.yaml)
+set -eo pipefail
+export PATH=/usr/bin:$PATH
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+runs=${RUNS:-15}
+jobs=${JOBS:-$(nproc)}
+shard=${SHARD:-1/1}
+results=${RESULTS:-$root/results}
+experiments=(smooth discontinuities offsets)
+
+"$root/scripts/install_dependencies.sh"
+"$root/scripts/build.sh" -j"$(nproc)" >"$root/build/build.log" 2>&1 ||
+  { tail -50 "$root/build/build.log"; exit 1; }
+bin="$root/build/ws/devel/lib/ppo_tracking"
+cd "$root"
+
+for e in "${experiments[@]}"; do
+  [ -f "$results/$e/pi_gains.yaml" ] ||
+    "$bin/fit_pi_gains" --experiment "$e" --quiet --output "$results/$e/pi_gains.yaml"
+done
+
+episodes=()
+[ -n "$EPISODES" ] && episodes=(--episodes "$EPISODES")
+"$bin/train" --plan paper --runs "$runs" --jobs "$jobs" --shard "$shard" \
+  --results "$results" "${episodes[@]}"
+[ "$shard" = "1/1" ] || { echo "shard $shard done; merge results/ and run once more without SHARD"; exit 0; }
+
+# Best actors of every finished run, as LABEL=FILE lists.
+policies() {  # experiment [label suffix]
+  local list=()
+  for f in "$results/$1"/*/run_*/best.weights; do
+    [ -f "$f" ] || continue
+    local argument; argument=$(basename "$(dirname "$(dirname "$f")")")
+    list+=("$argument$2=$f")
+  done
+  (IFS=,; echo "${list[*]}")
+}
+# One best actor per row (run 0) for the tracking figures.
+first_runs() {
+  local list=()
+  for f in "$results/$1"/*/run_00/best.weights; do
+    [ -f "$f" ] && list+=("$(basename "$(dirname "$(dirname "$f")")")=$f")
+  done
+  (IFS=,; echo "${list[*]}")
+}
+
+for e in "${experiments[@]}"; do
+  horizons=0,1; [ "$e" = discontinuities ] && horizons=0,1,3
+  "$bin/evaluate" --experiment "$e" --pi-gains "$results/$e/pi_gains.yaml" \
+    --oracle-horizons "$horizons" --output "$results/$e/evaluation.json" >/dev/null
+  "$bin/trace" --experiment "$e" --reference 0 --pi-gains "$results/$e/pi_gains.yaml" \
+    --policies "$(first_runs "$e")" --output "$results/$e/trace.csv" >/dev/null
+done
+
+# Generalisation: policies trained on each class, scored on every class and
+# on the shipped CSV profile.
+all=()
+for trained in "${experiments[@]}"; do
+  p=$(policies "$trained" "@$trained"); [ -n "$p" ] && all+=("$p")
+done
+all_policies=$(IFS=,; echo "${all[*]}")
+for tested in "${experiments[@]}" "$root/config/experiments/recorded_profile.yaml"; do
+  name=$(basename "$tested" .yaml)
+  "$bin/evaluate" --experiment "$tested" --pi-gains "$results/smooth/pi_gains.yaml" \
+    --oracle-horizons 0,1,3 --policies "$all_policies" \
+    --output "$results/generalisation/$name.json" >/dev/null
+done
+
+# Robustness: everything trained nominal, scored on disturbed plants.
+for e in "${experiments[@]}"; do
+  "$bin/evaluate" --experiment "$e" --pi-gains "$results/$e/pi_gains.yaml" \
+    --oracle-horizons 1,3 --policies "$(policies "$e")" \
+    --robustness "$root/config/robustness.yaml" --output "$results/robustness/$e.json" >/dev/null
+done
+
+/usr/bin/python3 "$root/scripts/summarize_results.py" --results "$results" --output "$root/docs/results"

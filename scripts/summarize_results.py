@@ -1,0 +1,246 @@
+#!/usr/bin/python3
+"""Builds the paper's tables and figures from the result files.
+
+Reads results/<experiment>/<ARGUMENT>/run_*/{test.json,curve.csv} and
+results/<experiment>/evaluation.json (PI and oracle rows, from `evaluate`),
+results/<experiment>/trace.csv (from `trace`), and writes per experiment
+summary.md and summary.json, plus PNG figures, into the output folder.
+"""
+import argparse
+import csv
+import glob
+import json
+import math
+import os
+import sys
+import tempfile
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+PAPER = {
+    "smooth": {"CPPO": (-0.303, 0.027), "GPPO1": (-0.035, 0.020), "RPPO1": (-0.030, 0.020),
+               "PI": (-0.069, 1.534)},
+    "discontinuities": {"CPPO": (-10.936, 0.618), "GPPO1": (-1.597, 0.079),
+                        "GPPO3": (-1.499, 0.082), "RPPO1": (-1.614, 0.088),
+                        "RPPO3": (-1.510, 0.086), "PI": (-1.747, 2.767)},
+    "offsets": {"CPPO": (-0.377, 0.091), "GPPO1": (-0.102, 0.089), "RPPO1": (-0.031, 0.018),
+                "PI": (-0.069, 1.541)},
+}
+ORDER = ["CPPO", "GPPO1", "GPPO3", "RPPO1", "RPPO3"]
+
+
+def write_atomically(path, text):
+    folder = os.path.dirname(path) or "."
+    os.makedirs(folder, exist_ok=True)
+    handle, temporary = tempfile.mkstemp(dir=folder, prefix=".tmp.")
+    with os.fdopen(handle, "w") as out:
+        out.write(text)
+    os.replace(temporary, path)
+
+
+def save_figure(figure, path):
+    folder = os.path.dirname(path) or "."
+    os.makedirs(folder, exist_ok=True)
+    temporary = os.path.join(folder, ".tmp." + os.path.basename(path))
+    figure.savefig(temporary, dpi=120, bbox_inches="tight", format="png")
+    plt.close(figure)
+    os.replace(temporary, path)
+
+
+def mean_std(values):
+    if not values:
+        return float("nan"), float("nan")
+    mean = sum(values) / len(values)
+    return mean, math.sqrt(sum((v - mean) ** 2 for v in values) / len(values))
+
+
+def argument_rank(name):
+    return (ORDER.index(name) if name in ORDER else len(ORDER), name)
+
+
+def ppo_rows(experiment_dir):
+    rows = []
+    for argument_dir in sorted(glob.glob(os.path.join(experiment_dir, "*", "")),
+                               key=lambda d: argument_rank(os.path.basename(d.rstrip("/")))):
+        runs = sorted(glob.glob(os.path.join(argument_dir, "run_*", "test.json")))
+        if not runs:
+            continue
+        rewards, run_means = [], []
+        for path in runs:
+            with open(path) as f:
+                test = json.load(f)
+            rewards += test["test_rewards"]
+            run_means.append(test["test_mean"])
+        rows.append({"controller": os.path.basename(argument_dir.rstrip("/")), "runs": len(runs),
+                     "rewards": rewards, "run_means": run_means})
+    return rows
+
+
+def reference_rows(experiment_dir):
+    path = os.path.join(experiment_dir, "evaluation.json")
+    if not os.path.exists(path):
+        return []
+    with open(path) as f:
+        table = json.load(f)
+    return [{"controller": r["controller"], "runs": 1, "rewards": r["episodic_rewards"],
+             "run_means": [r["mean"]]} for r in table["rows"]]
+
+
+def table(experiment, rows):
+    paper = PAPER.get(experiment, {})
+    lines = [f"### {experiment}", "",
+             "| controller | runs | mean episodic reward | std | spread of run means | paper mean | paper std |",
+             "|---|---:|---:|---:|---:|---:|---:|"]
+    for row in rows:
+        mean, std = mean_std(row["rewards"])
+        low, high = min(row["run_means"]), max(row["run_means"])
+        spread = f"{low:.4g} .. {high:.4g}" if row["runs"] > 1 else ""
+        p = paper.get(row["controller"])
+        paper_text = f"{p[0]} | {p[1]}" if p else " | "
+        lines.append(f"| {row['controller']} | {row['runs']} | {mean:.4g} | {std:.4g} | {spread} | {paper_text} |")
+    return "\n".join(lines) + "\n"
+
+
+def read_curves(run_dirs):
+    curves = []
+    for run_dir in run_dirs:
+        path = os.path.join(run_dir, "curve.csv")
+        if not os.path.exists(path):
+            continue
+        with open(path) as f:
+            reader = csv.DictReader(f)
+            curves.append([float(r["training_reward"]) for r in reader])
+    return curves
+
+
+def moving_average(values, window):
+    out, total = [], 0.0
+    for i, v in enumerate(values):
+        total += v
+        if i >= window:
+            total -= values[i - window]
+        out.append(total / min(i + 1, window))
+    return out
+
+
+def plot_training(experiment, experiment_dir, out_dir):
+    figure, axis = plt.subplots(figsize=(7, 4))
+    plotted = False
+    for argument_dir in sorted(glob.glob(os.path.join(experiment_dir, "*", "")),
+                               key=lambda d: argument_rank(os.path.basename(d.rstrip("/")))):
+        curves = read_curves(sorted(glob.glob(os.path.join(argument_dir, "run_*"))))
+        if not curves:
+            continue
+        length = min(len(c) for c in curves)
+        smoothed = [moving_average(c[:length], 20) for c in curves]
+        episodes = list(range(1, length + 1))
+        means = [sum(c[i] for c in smoothed) / len(smoothed) for i in range(length)]
+        lows = [min(c[i] for c in smoothed) for i in range(length)]
+        highs = [max(c[i] for c in smoothed) for i in range(length)]
+        name = os.path.basename(argument_dir.rstrip("/"))
+        line, = axis.plot(episodes, means, label=f"{name} ({len(curves)} runs)")
+        axis.fill_between(episodes, lows, highs, color=line.get_color(), alpha=0.2)
+        plotted = True
+    if not plotted:
+        plt.close(figure)
+        return None
+    axis.set_yscale("symlog", linthresh=0.01)
+    axis.set_xlabel("episode")
+    axis.set_ylabel("training episodic reward (20-episode mean)")
+    axis.set_title(f"Training on {experiment} references: mean and range over runs")
+    axis.grid(True, alpha=0.3)
+    axis.legend()
+    path = os.path.join(out_dir, f"{experiment}_training.png")
+    save_figure(figure, path)
+    return path
+
+
+def plot_trace(experiment, experiment_dir, out_dir):
+    path = os.path.join(experiment_dir, "trace.csv")
+    if not os.path.exists(path):
+        return None
+    with open(path) as f:
+        rows = list(csv.DictReader(f))
+    labels = [k.split(":", 1)[1] for k in rows[0] if k.startswith("w_in:")]
+    steps = [int(r["step"]) for r in rows]
+    figure, (speeds, torques) = plt.subplots(1, 2, figsize=(12, 4))
+    speeds.plot(steps, [float(r["reference"]) for r in rows], "k--", label="reference", linewidth=2)
+    for label in labels:
+        speeds.plot(steps, [float(r["w_in:" + label]) for r in rows], label=label)
+        torque = [(int(r["step"]), float(r["T_cl:" + label])) for r in rows if r["T_cl:" + label]]
+        torques.step([k for k, _ in torque], [t for _, t in torque], where="post", label=label)
+    speeds.set_xlabel("step k (10 ms)")
+    speeds.set_ylabel("input speed w_in (rad/s)")
+    speeds.set_title(f"{experiment}: input speed and reference")
+    torques.set_xlabel("step k (10 ms)")
+    torques.set_ylabel("clutch torque T_cl (Nm)")
+    torques.set_title(f"{experiment}: control inputs")
+    for axis in (speeds, torques):
+        axis.grid(True, alpha=0.3)
+        axis.legend(fontsize=8)
+    out = os.path.join(out_dir, f"{experiment}_tracking.png")
+    save_figure(figure, out)
+    return out
+
+
+def plot_rewards(experiment, rows, out_dir):
+    if not rows:
+        return None
+    figure, axis = plt.subplots(figsize=(7, 4))
+    names = [r["controller"] for r in rows]
+    stats = [mean_std(r["rewards"]) for r in rows]
+    costs = [max(-m, 1e-9) for m, _ in stats]
+    axis.bar(names, costs, yerr=[s for _, s in stats], capsize=4, color="tab:blue", alpha=0.7,
+             label="ours (mean, std)")
+    paper = PAPER.get(experiment, {})
+    xs = [i for i, n in enumerate(names) if n in paper]
+    axis.scatter(xs, [-paper[names[i]][0] for i in xs], color="tab:red", zorder=3, label="paper mean")
+    axis.set_yscale("log")
+    axis.set_ylabel("cost = -mean episodic reward (log)")
+    axis.set_title(f"Test references, {experiment}")
+    axis.grid(True, axis="y", alpha=0.3)
+    axis.legend()
+    plt.setp(axis.get_xticklabels(), rotation=30, ha="right")
+    out = os.path.join(out_dir, f"{experiment}_test_rewards.png")
+    save_figure(figure, out)
+    return out
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("--results", default="results")
+    parser.add_argument("--output", default="docs/results")
+    args = parser.parse_args()
+
+    sections, summary = [], {}
+    for experiment in ["smooth", "discontinuities", "offsets"]:
+        experiment_dir = os.path.join(args.results, experiment)
+        if not os.path.isdir(experiment_dir):
+            continue
+        rows = ppo_rows(experiment_dir) + reference_rows(experiment_dir)
+        if not rows:
+            continue
+        sections.append(table(experiment, rows))
+        summary[experiment] = [{"controller": r["controller"], "runs": r["runs"],
+                                "mean": mean_std(r["rewards"])[0], "std": mean_std(r["rewards"])[1],
+                                "run_means": r["run_means"]} for r in rows]
+        for figure in (plot_training(experiment, experiment_dir, args.output),
+                       plot_trace(experiment, experiment_dir, args.output),
+                       plot_rewards(experiment, rows, args.output)):
+            if figure:
+                print(f"wrote {figure}")
+    if not sections:
+        print(f"summarize_results: no results under {args.results}/", file=sys.stderr)
+        return 1
+    write_atomically(os.path.join(args.output, "tables.md"), "\n".join(sections))
+    write_atomically(os.path.join(args.output, "tables.json"), json.dumps(summary, indent=1) + "\n")
+    print("\n".join(sections))
+    print(f"wrote {args.output}/tables.md and tables.json")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

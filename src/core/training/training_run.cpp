@@ -1,0 +1,93 @@
+#include "ppo_tracking/training/training_run.hpp"
+
+#include <cmath>
+
+#include "ppo_tracking/episode_runner.hpp"
+#include "ppo_tracking/evaluation.hpp"
+#include "ppo_tracking/training/policy_controller.hpp"
+
+namespace ppo_tracking {
+
+namespace {
+
+PpoHyperParameters seeded(PpoHyperParameters parameters, std::uint64_t seed, int run) {
+  parameters.seed = Random(seed, static_cast<std::uint64_t>(run)).next();
+  return parameters;
+}
+
+}  // namespace
+
+TrainingRun::TrainingRun(const Experiment& experiment, ArgumentLayout layout,
+                         const PpoConfig& config, int run)
+    : experiment_(experiment),
+      layout_(layout),
+      config_(config),
+      run_(run),
+      environment_(experiment.makeEnvironment()),
+      agent_(layout.dimension(), seeded(config.agent, config.training.seed, run)),
+      buffer_(layout.dimension(), config.agent.replay_buffer_size),
+      random_(config.training.seed ^ 0x7261696E696E67ULL, static_cast<std::uint64_t>(run)),
+      argument_(layout.dimension()),
+      next_argument_(layout.dimension()),
+      best_(currentWeights()) {
+  untrained_evaluation_ = evaluate(experiment_.evaluationReference(run_));
+}
+
+void TrainingRun::buildArgument(TrackingEnvironment& environment, Eigen::VectorXf& out) {
+  layout_.build(environment.observation(), environment.horizon(layout_.horizon()), out.data());
+}
+
+void TrainingRun::trainEpisode() {
+  const int episode = episodes_done_;
+  environment_.reset(experiment_.trainingReference(episode));
+  buildArgument(environment_, argument_);
+  double episodic_reward = 0.0;
+  while (!environment_.finished()) {
+    const int step = environment_.step();
+    const PolicyAction<float> action = agent_.act(argument_, true, random_);
+    const StepOutcome outcome = environment_.advance(action.action);
+    buildArgument(environment_, next_argument_);
+    buffer_.add(argument_, action.action, static_cast<float>(outcome.reward), next_argument_,
+                action.log_probability, episode, step);
+    episodic_reward += outcome.reward;
+    argument_.swap(next_argument_);
+  }
+  for (int epoch = 0; epoch < config_.training.epochs_per_episode; ++epoch)
+    agent_.update(buffer_, random_);
+  ++episodes_done_;
+
+  CurvePoint point;
+  point.episode = episodes_done_;
+  point.training_reward = episodic_reward;
+  if (episodes_done_ % config_.training.evaluation_period == 0) {
+    point.evaluation_reward = evaluate(experiment_.evaluationReference(run_));
+    if (point.evaluation_reward > best_evaluation_) {
+      best_evaluation_ = point.evaluation_reward;
+      best_episode_ = episodes_done_;
+      best_ = currentWeights();
+    }
+  }
+  curve_.push_back(point);
+}
+
+double TrainingRun::evaluate(const Reference& reference) {
+  PolicyController policy(layout_, agent_.policy());
+  TrackingEnvironment environment = experiment_.makeEnvironment();
+  return episodicReward(environment, policy, reference);
+}
+
+PolicyWeights TrainingRun::currentWeights() const {
+  return {layout_.kind(),
+          layout_.horizon(),
+          layout_.centring(),
+          agent_.policy().meanNetwork(),
+          agent_.policy().logStd(),
+          agent_.critic()};
+}
+
+std::vector<double> TrainingRun::testRewards() const {
+  PolicyController controller = makePolicyController(best_);
+  return scoreController(experiment_, controller, experiment_.testReferences());
+}
+
+}  // namespace ppo_tracking

@@ -1,0 +1,155 @@
+#include "ppo_tracking/training/training_sweep.hpp"
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
+
+#include "ppo_tracking/atomic_file.hpp"
+#include "ppo_tracking/experiment.hpp"
+#include "ppo_tracking/training/run_files.hpp"
+#include "ppo_tracking/training/training_run.hpp"
+
+namespace ppo_tracking {
+
+std::vector<TrainingJob> paperPlan(int runs) {
+  const std::vector<std::pair<std::string, std::vector<std::string>>> rows = {
+      {"smooth", {"CPPO", "GPPO1", "RPPO1"}},
+      {"discontinuities", {"CPPO", "GPPO1", "GPPO3", "RPPO1", "RPPO3"}},
+      {"offsets", {"CPPO", "GPPO1", "RPPO1"}}};
+  std::vector<TrainingJob> jobs;
+  // Run-major order: every row gets its first runs before any row gets more.
+  for (int run = 0; run < runs; ++run)
+    for (const auto& [experiment, arguments] : rows)
+      for (const auto& argument : arguments) jobs.push_back({experiment, argument, run});
+  return jobs;
+}
+
+std::vector<TrainingJob> selectShard(const std::vector<TrainingJob>& jobs, int shard, int shards) {
+  if (shards < 1 || shard < 1 || shard > shards)
+    throw std::invalid_argument("shard must be i/n with 1 <= i <= n");
+  std::vector<TrainingJob> selected;
+  for (std::size_t i = shard - 1; i < jobs.size(); i += shards) selected.push_back(jobs[i]);
+  return selected;
+}
+
+void trainRun(const TrainingJob& job, const SweepOptions& options,
+              const std::function<void(int, const TrainingRun&)>& after_episode) {
+  const Experiment experiment = Experiment::load(options.config_dir, job.experiment);
+  const ArgumentLayout layout =
+      ArgumentLayout::parse(job.argument, experiment.plant().operating_point);
+  const RunFiles files(runDirectory(options.results_dir, job.experiment, layout.name(), job.run));
+  if (files.finished()) return;
+
+  const auto start = std::chrono::steady_clock::now();
+  TrainingRun run(experiment, layout, options.config, job.run);
+  if (std::filesystem::exists(files.checkpoint())) run.loadCheckpoint(files.checkpoint());
+  writeFileAtomically(
+      files.config(),
+      describeConfig(readFile(options.config_dir + "/plant.yaml"),
+                     readFile(options.config_dir + "/experiments/" + job.experiment + ".yaml"),
+                     options.config));
+  const TrainingProtocol& protocol = options.config.training;
+  while (!run.trainingDone()) {
+    run.trainEpisode();
+    const int episode = run.episodesDone();
+    if (episode % protocol.checkpoint_period == 0 && !run.trainingDone()) {
+      run.saveCheckpoint(files.checkpoint());
+      writeCurve(files.curve(), run.curve());
+    }
+    after_episode(episode, run);
+  }
+
+  writeCurve(files.curve(), run.curve());
+  writeWeightsFile(files.bestWeights(), run.bestWeights());
+  writeWeightsFile(files.lastWeights(), run.currentWeights());
+  RunSummary summary;
+  summary.experiment = job.experiment;
+  summary.argument = layout.name();
+  summary.run = job.run;
+  summary.episodes = run.episodesDone();
+  summary.epochs = run.epochs();
+  summary.untrained_evaluation = run.untrainedEvaluation();
+  summary.best_episode = run.bestEpisode();
+  summary.best_evaluation = run.bestEvaluation();
+  summary.test_rewards = run.testRewards();
+  summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  writeRunSummary(files.test(), summary);
+  std::filesystem::remove(files.checkpoint());
+}
+
+void runSweep(const std::vector<TrainingJob>& jobs, const SweepOptions& options,
+              const std::function<void(const SweepProgress&)>& report) {
+  using Clock = std::chrono::steady_clock;
+  const auto seconds_since = [](Clock::time_point t) {
+    return std::chrono::duration<double>(Clock::now() - t).count();
+  };
+  const auto start = Clock::now();
+  const TrainingProtocol& protocol = options.config.training;
+  const long episodes = protocol.episodes;
+  std::atomic<std::size_t> next{0};
+  std::atomic<long> played{0};  // episodes trained by this sweep
+  std::atomic<long> remaining{static_cast<long>(jobs.size()) * episodes};
+  std::atomic<int> runs_done{0};
+  std::mutex report_mutex;
+  std::vector<std::string> errors;
+
+  const auto worker = [&] {
+    for (std::size_t i = next++; i < jobs.size(); i = next++) {
+      const TrainingJob& job = jobs[i];
+      const auto run_start = Clock::now();
+      int resumed_at = -1;
+      try {
+        trainRun(job, options, [&](int episode, const TrainingRun& run) {
+          if (resumed_at < 0) {
+            resumed_at = episode - 1;
+            remaining -= resumed_at;
+          }
+          ++played;
+          --remaining;
+          if (episode % protocol.progress_period != 0 && episode != episodes) return;
+          const double run_rate = (episode - resumed_at) / seconds_since(run_start);
+          const double sweep_rate = played / seconds_since(start);
+          double evaluation = std::nan("");
+          for (auto it = run.curve().rbegin(); it != run.curve().rend(); ++it)
+            if (!std::isnan(it->evaluation_reward)) {
+              evaluation = it->evaluation_reward;
+              break;
+            }
+          const SweepProgress progress{&job,
+                                       episode,
+                                       static_cast<int>(episodes),
+                                       run.curve().back().training_reward,
+                                       evaluation,
+                                       run.bestEvaluation(),
+                                       run_rate * protocol.epochs_per_episode,
+                                       (episodes - episode) / run_rate,
+                                       runs_done,
+                                       static_cast<int>(jobs.size()),
+                                       remaining / sweep_rate};
+          std::lock_guard<std::mutex> lock(report_mutex);
+          report(progress);
+        });
+        if (resumed_at < 0) remaining -= episodes;  // finished before this sweep
+      } catch (const std::exception& error) {
+        std::lock_guard<std::mutex> lock(report_mutex);
+        errors.push_back(job.experiment + " " + job.argument + " run " + std::to_string(job.run) +
+                         ": " + error.what());
+      }
+      ++runs_done;
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int t = 0; t < std::max(1, options.jobs); ++t) threads.emplace_back(worker);
+  for (auto& thread : threads) thread.join();
+  if (!errors.empty()) {
+    std::string message = std::to_string(errors.size()) + " run(s) failed:";
+    for (const auto& e : errors) message += "\n  " + e;
+    throw std::runtime_error(message);
+  }
+}
+
+}  // namespace ppo_tracking

@@ -1,0 +1,91 @@
+#include "ppo_tracking/ppo/matrix_products.hpp"
+
+#include <gtest/gtest.h>
+
+#include "ppo_tracking/random.hpp"
+
+namespace ppo_tracking {
+namespace {
+
+Eigen::MatrixXf randomMatrix(Random& random, int rows, int columns) {
+  Eigen::MatrixXf m(rows, columns);
+  for (Eigen::Index i = 0; i < m.size(); ++i) m(i) = static_cast<float>(2 * random.uniform() - 1);
+  return m;
+}
+
+double relativeError(const Eigen::MatrixXf& fast, const Eigen::MatrixXd& exact) {
+  return (fast.cast<double>() - exact).norm() / exact.norm();
+}
+
+struct Shape {
+  int rows, columns, depth;
+};
+
+// Shapes around the kernel's tile edges (32 rows, 12 columns) and the paper's.
+const Shape kShapes[] = {{300, 100, 400}, {400, 200, 300}, {17, 13, 16},  {33, 25, 19},
+                         {48, 1, 40},     {16, 2, 16},     {31, 12, 100}, {5, 7, 3}};
+
+using FloatProducts = MatrixProducts<float>;
+
+Eigen::MatrixXd activated(Activation activation, const Eigen::MatrixXd& z) {
+  switch (activation) {
+    case Activation::Tanh:
+      return z.array().tanh();
+    case Activation::Relu:
+      return z.cwiseMax(0.0);
+    case Activation::NegativeRelu:
+      return -z.cwiseMax(0.0);
+    case Activation::Linear:
+      break;
+  }
+  return z;
+}
+
+TEST(MatrixProductsTest, LayerProductWithBiasAndActivationMatchesDouble) {
+  Random random(1);
+  for (Activation activation :
+       {Activation::Linear, Activation::Tanh, Activation::Relu, Activation::NegativeRelu}) {
+    for (const Shape& s : kShapes) {
+      // Operands are blocks of larger matrices, so strides differ from sizes.
+      const Eigen::MatrixXf a_storage = randomMatrix(random, s.rows + 3, s.depth);
+      const Eigen::MatrixXf b = randomMatrix(random, s.depth, s.columns);
+      const Eigen::VectorXf bias = randomMatrix(random, s.rows, 1);
+      Eigen::MatrixXf c_storage = Eigen::MatrixXf::Zero(s.rows + 5, s.columns);
+      const auto a = a_storage.topRows(s.rows);
+      FloatProducts::multiply(a, b, bias.data(), activation, c_storage.topRows(s.rows));
+      const Eigen::MatrixXd exact = activated(
+          activation, (a.cast<double>() * b.cast<double>()).colwise() + bias.cast<double>());
+      EXPECT_LT((c_storage.topRows(s.rows).cast<double>() - exact).cwiseAbs().maxCoeff(),
+                1e-5 * std::max(1.0, exact.cwiseAbs().maxCoeff()))
+          << activationName(activation) << " " << s.rows << "x" << s.columns << "x" << s.depth;
+      EXPECT_TRUE(c_storage.bottomRows(5).isZero()) << "wrote outside the destination";
+    }
+  }
+}
+
+TEST(MatrixProductsTest, MultiplyByTransposedMatchesDouble) {
+  Random random(2);
+  for (const Shape& s : kShapes) {
+    const Eigen::MatrixXf a = randomMatrix(random, s.rows, s.depth);
+    const Eigen::MatrixXf b = randomMatrix(random, s.columns, s.depth);
+    Eigen::MatrixXf c(s.rows, s.columns);
+    FloatProducts::multiplyByTransposed(a, b, c);
+    EXPECT_LT(relativeError(c, a.cast<double>() * b.cast<double>().transpose()), 1e-6)
+        << s.rows << "x" << s.columns << "x" << s.depth;
+  }
+}
+
+TEST(MatrixProductsTest, MultiplyTransposedMatchesDouble) {
+  Random random(3);
+  for (const Shape& s : kShapes) {
+    const Eigen::MatrixXf a = randomMatrix(random, s.depth, s.rows);
+    const Eigen::MatrixXf b = randomMatrix(random, s.depth, s.columns);
+    Eigen::MatrixXf c(s.rows, s.columns);
+    FloatProducts::multiplyTransposed(a, b, c);
+    EXPECT_LT(relativeError(c, a.cast<double>().transpose() * b.cast<double>()), 1e-6)
+        << s.rows << "x" << s.columns << "x" << s.depth;
+  }
+}
+
+}  // namespace
+}  // namespace ppo_tracking

@@ -1,0 +1,120 @@
+#include "ppo_tracking/ppo/weights_file.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "../temporary_directory.hpp"
+#include "ppo_tracking/atomic_file.hpp"
+
+namespace ppo_tracking {
+namespace {
+
+using Reason = WeightsFileError::Reason;
+
+PolicyWeights sampleWeights() {
+  const int dimension = 5;  // RPPO3
+  Random random(8);
+  PolicyWeights weights{
+      ArgumentKind::Residual,
+      3,
+      ArgumentCentring{209.0, 10.0},
+      Mlp<float>(MlpShape::tanhHidden(dimension, {12, 7}, 1, Activation::Relu)),
+      std::log(10.0f),
+      Mlp<float>(MlpShape::tanhHidden(dimension, {9, 6}, 1, Activation::NegativeRelu))};
+  weights.actor.initialise(random);
+  weights.critic.initialise(random);
+  return weights;
+}
+
+Reason reasonOfReading(const std::string& path,
+                       const std::optional<WeightsExpectation>& expected = std::nullopt) {
+  try {
+    readWeightsFile(path, expected);
+  } catch (const WeightsFileError& error) {
+    return error.reason();
+  }
+  ADD_FAILURE() << "reading " << path << " did not fail";
+  return Reason::Unreadable;
+}
+
+class WeightsFileTest : public ::testing::Test {
+ protected:
+  void SetUp() override { writeWeightsFile(path_, weights_); }
+
+  void rewrite(const std::string& content) {
+    std::ofstream(path_, std::ios::binary | std::ios::trunc) << content;
+  }
+
+  TemporaryDirectory directory_;
+  const std::string path_ = directory_.path("policy.bin");
+  const PolicyWeights weights_ = sampleWeights();
+};
+
+TEST_F(WeightsFileTest, RoundTripIsBitwise) {
+  const PolicyWeights read = readWeightsFile(path_);
+  EXPECT_EQ(read.argument_kind, ArgumentKind::Residual);
+  EXPECT_EQ(read.horizon, 3);
+  EXPECT_EQ(read.centring.input_speed, 209.0);
+  EXPECT_EQ(read.centring.output_speed, 10.0);
+  EXPECT_EQ(read.actor.shape(), weights_.actor.shape());
+  EXPECT_EQ(read.critic.shape(), weights_.critic.shape());
+  EXPECT_EQ(read.actor.parameters(), weights_.actor.parameters());
+  EXPECT_EQ(read.critic.parameters(), weights_.critic.parameters());
+  EXPECT_EQ(read.log_std, weights_.log_std);
+  EXPECT_FALSE(std::filesystem::exists(path_ + ".tmp." + std::to_string(::getpid())));
+}
+
+TEST_F(WeightsFileTest, TruncatedFileIsReportedAsTruncated) {
+  const std::string content = readFile(path_);
+  rewrite(content.substr(0, content.size() - 9));
+  EXPECT_EQ(reasonOfReading(path_), Reason::Truncated);
+  rewrite(content.substr(0, 12));
+  EXPECT_EQ(reasonOfReading(path_), Reason::Truncated);
+}
+
+TEST_F(WeightsFileTest, FlippedPayloadByteFailsTheChecksum) {
+  std::string content = readFile(path_);
+  content[content.size() / 2] ^= 0x10;
+  rewrite(content);
+  EXPECT_EQ(reasonOfReading(path_), Reason::BadChecksum);
+}
+
+TEST_F(WeightsFileTest, WrongMagicAndVersionAreRecognised) {
+  std::string content = readFile(path_);
+  std::string bad_magic = content;
+  bad_magic[0] = 'X';
+  rewrite(bad_magic);
+  EXPECT_EQ(reasonOfReading(path_), Reason::BadMagic);
+  std::string bad_version = content;
+  bad_version[8] = 9;
+  rewrite(bad_version);
+  EXPECT_EQ(reasonOfReading(path_), Reason::UnsupportedVersion);
+  EXPECT_EQ(reasonOfReading(directory_.path("missing.bin")), Reason::Unreadable);
+}
+
+TEST_F(WeightsFileTest, WrongArgumentOrShapeIsAMismatchSayingWhich) {
+  EXPECT_NO_THROW(readWeightsFile(path_, WeightsExpectation{ArgumentKind::Residual, 3, 5, {}, {}}));
+  try {
+    readWeightsFile(path_, WeightsExpectation{ArgumentKind::Global, 1, 4, {}, {}});
+    FAIL() << "no mismatch reported";
+  } catch (const WeightsFileError& error) {
+    EXPECT_EQ(error.reason(), Reason::Mismatch);
+    EXPECT_EQ(std::string(error.what()),
+              "weights file " + path_ + " holds RPPO3 (dimension 5), expected GPPO1 (dimension 4)");
+  }
+  EXPECT_EQ(reasonOfReading(path_, WeightsExpectation{ArgumentKind::Residual, 1, 3, {}, {}}),
+            Reason::Mismatch);
+  WeightsExpectation wrong_shape{
+      ArgumentKind::Residual, 3, 5, MlpShape::tanhHidden(5, {400, 300}, 1, Activation::Relu), {}};
+  EXPECT_EQ(reasonOfReading(path_, wrong_shape), Reason::Mismatch);
+}
+
+TEST(ArgumentNameTest, NamesFollowThePaper) {
+  EXPECT_EQ(argumentName(ArgumentKind::Current, 0), "CPPO");
+  EXPECT_EQ(argumentName(ArgumentKind::Global, 3), "GPPO3");
+  EXPECT_EQ(argumentName(ArgumentKind::Residual, 1), "RPPO1");
+}
+
+}  // namespace
+}  // namespace ppo_tracking

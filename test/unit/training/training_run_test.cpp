@@ -1,0 +1,168 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <stdexcept>
+
+#include "../temporary_directory.hpp"
+#include "ppo_tracking/atomic_file.hpp"
+#include "ppo_tracking/command_line.hpp"
+#include "ppo_tracking/training/run_files.hpp"
+#include "ppo_tracking/training/training_run.hpp"
+#include "ppo_tracking/training/training_sweep.hpp"
+
+namespace ppo_tracking {
+namespace {
+
+Experiment smooth() { return Experiment::load(defaultConfigDir(), "smooth"); }
+
+// Small networks and few epochs: the same code paths as the paper's
+// protocol, fast enough to run many times.
+PpoConfig tinyConfig() {
+  PpoConfig c = loadPpoConfig(defaultConfigDir() + "/ppo.yaml");
+  c.agent.actor_hidden_sizes = {16, 8};
+  c.agent.critic_hidden_sizes = {16, 8};
+  c.training.episodes = 6;
+  c.training.epochs_per_episode = 5;
+  c.training.evaluation_period = 2;
+  c.training.checkpoint_period = 2;
+  return c;
+}
+
+ArgumentLayout layout(const Experiment& e, const std::string& name) {
+  return ArgumentLayout::parse(name, e.plant().operating_point);
+}
+
+void expectSameRun(const TrainingRun& a, const TrainingRun& b) {
+  ASSERT_EQ(a.curve().size(), b.curve().size());
+  for (std::size_t i = 0; i < a.curve().size(); ++i) {
+    EXPECT_EQ(a.curve()[i].training_reward, b.curve()[i].training_reward) << i;
+    if (std::isnan(a.curve()[i].evaluation_reward))
+      EXPECT_TRUE(std::isnan(b.curve()[i].evaluation_reward)) << i;
+    else
+      EXPECT_EQ(a.curve()[i].evaluation_reward, b.curve()[i].evaluation_reward) << i;
+  }
+  const PolicyWeights wa = a.currentWeights();
+  const PolicyWeights wb = b.currentWeights();
+  EXPECT_TRUE(wa.actor.parameters() == wb.actor.parameters());
+  EXPECT_TRUE(wa.critic.parameters() == wb.critic.parameters());
+  EXPECT_EQ(wa.log_std, wb.log_std);
+  EXPECT_EQ(a.bestEpisode(), b.bestEpisode());
+  EXPECT_EQ(a.epochs(), b.epochs());
+}
+
+TEST(TrainingRun, SameSeedGivesBitwiseSameCurvesAndWeights) {
+  const Experiment e = smooth();
+  const PpoConfig config = tinyConfig();
+  TrainingRun a(e, layout(e, "RPPO1"), config, 3);
+  TrainingRun b(e, layout(e, "RPPO1"), config, 3);
+  for (int i = 0; i < 4; ++i) {
+    a.trainEpisode();
+    b.trainEpisode();
+  }
+  expectSameRun(a, b);
+  TrainingRun other(e, layout(e, "RPPO1"), config, 4);
+  for (int i = 0; i < 4; ++i) other.trainEpisode();
+  EXPECT_NE(a.curve()[0].training_reward, other.curve()[0].training_reward);
+}
+
+TEST(TrainingRun, EvaluatesEveryNthEpisodeAndKeepsTheBestActor) {
+  const Experiment e = smooth();
+  TrainingRun run(e, layout(e, "GPPO1"), tinyConfig(), 0);
+  for (int i = 0; i < 6; ++i) run.trainEpisode();
+  double best = -1e300;
+  for (const CurvePoint& p : run.curve()) {
+    EXPECT_EQ(std::isnan(p.evaluation_reward), p.episode % 2 != 0) << p.episode;
+    if (!std::isnan(p.evaluation_reward)) best = std::max(best, p.evaluation_reward);
+  }
+  EXPECT_EQ(run.bestEvaluation(), best);
+  EXPECT_EQ(run.bestEpisode() % 2, 0);
+}
+
+TEST(TrainingRun, ResumedFromCheckpointEndsExactlyLikeAnUninterruptedRun) {
+  const Experiment e = smooth();
+  const PpoConfig config = tinyConfig();
+  TemporaryDirectory dir;
+  TrainingRun straight(e, layout(e, "RPPO3"), config, 1);
+  for (int i = 0; i < 6; ++i) straight.trainEpisode();
+
+  TrainingRun first(e, layout(e, "RPPO3"), config, 1);
+  for (int i = 0; i < 3; ++i) first.trainEpisode();
+  first.saveCheckpoint(dir.path("checkpoint.bin"));
+  TrainingRun resumed(e, layout(e, "RPPO3"), config, 1);
+  resumed.loadCheckpoint(dir.path("checkpoint.bin"));
+  EXPECT_EQ(resumed.episodesDone(), 3);
+  for (int i = 0; i < 3; ++i) resumed.trainEpisode();
+  expectSameRun(straight, resumed);
+  EXPECT_EQ(straight.testRewards(), resumed.testRewards());
+}
+
+TEST(TrainingRun, CheckpointOfAnotherLayoutOrDamagedFileIsRejected) {
+  const Experiment e = smooth();
+  const PpoConfig config = tinyConfig();
+  TemporaryDirectory dir;
+  TrainingRun run(e, layout(e, "RPPO1"), config, 0);
+  run.trainEpisode();
+  run.saveCheckpoint(dir.path("c.bin"));
+  TrainingRun other(e, layout(e, "GPPO1"), config, 0);
+  EXPECT_THROW(other.loadCheckpoint(dir.path("c.bin")), std::runtime_error);
+  std::string bytes = readFile(dir.path("c.bin"));
+  writeFileAtomically(dir.path("short.bin"), bytes.substr(0, bytes.size() / 2));
+  TrainingRun same(e, layout(e, "RPPO1"), config, 0);
+  EXPECT_THROW(same.loadCheckpoint(dir.path("short.bin")), std::runtime_error);
+  bytes[bytes.size() / 2] ^= 0x40;
+  writeFileAtomically(dir.path("flipped.bin"), bytes);
+  EXPECT_THROW(same.loadCheckpoint(dir.path("flipped.bin")), std::runtime_error);
+}
+
+TEST(TrainRun, KilledRunResumesToTheSameResultFiles) {
+  TemporaryDirectory dir;
+  SweepOptions options;
+  options.config_dir = defaultConfigDir();
+  options.config = tinyConfig();
+  const TrainingJob job{"smooth", "RPPO1", 0};
+
+  options.results_dir = dir.path("straight");
+  trainRun(job, options, [](int, const TrainingRun&) {});
+
+  options.results_dir = dir.path("killed");
+  struct Killed {};
+  EXPECT_THROW(trainRun(job, options,
+                        [](int episode, const TrainingRun&) {
+                          if (episode == 5) throw Killed{};
+                        }),
+               Killed);
+  const RunFiles killed(runDirectory(options.results_dir, "smooth", "RPPO1", 0));
+  EXPECT_FALSE(killed.finished());
+  EXPECT_TRUE(std::filesystem::exists(killed.checkpoint()));
+  int resumed_first = 0;
+  trainRun(job, options, [&](int episode, const TrainingRun&) {
+    if (!resumed_first) resumed_first = episode;
+  });
+  EXPECT_EQ(resumed_first, 5);  // checkpoint after episode 4
+  EXPECT_TRUE(killed.finished());
+  EXPECT_FALSE(std::filesystem::exists(killed.checkpoint()));
+
+  const RunFiles straight(runDirectory(dir.path("straight"), "smooth", "RPPO1", 0));
+  EXPECT_EQ(readFile(straight.curve()), readFile(killed.curve()));
+  EXPECT_EQ(readFile(straight.bestWeights()), readFile(killed.bestWeights()));
+  EXPECT_EQ(readFile(straight.lastWeights()), readFile(killed.lastWeights()));
+  const auto rewards = [](const std::string& json) { return json.substr(json.find("\"test_mean\"")); };
+  EXPECT_EQ(rewards(readFile(straight.test())), rewards(readFile(killed.test())));
+}
+
+TEST(TrainingSweep, PaperPlanAndShards) {
+  const auto jobs = paperPlan(15);
+  EXPECT_EQ(jobs.size(), 11u * 15u);
+  EXPECT_EQ(jobs[0].run, 0);
+  EXPECT_EQ(jobs[10].run, 0);
+  EXPECT_EQ(jobs[11].run, 1);
+  std::size_t total = 0;
+  for (int i = 1; i <= 4; ++i) total += selectShard(jobs, i, 4).size();
+  EXPECT_EQ(total, jobs.size());
+  EXPECT_EQ(selectShard(jobs, 2, 4)[0].argument, jobs[1].argument);
+  EXPECT_THROW(selectShard(jobs, 0, 4), std::invalid_argument);
+  EXPECT_THROW(selectShard(jobs, 5, 4), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace ppo_tracking
