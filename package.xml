@@ -14,6 +14,7 @@
 
   <build_depend>message_generation</build_depend>
   <depend>roscpp</depend>
+  <depend>roslib</depend>
   <depend>std_msgs</depend>
   <depend>rosgraph_msgs</depend>
   <depend>eigen</depend>

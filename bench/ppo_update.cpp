@@ -20,8 +20,9 @@ using ppo_tracking::Random;
 using ppo_tracking::ReplayBuffer;
 using Clock = std::chrono::steady_clock;
 
-// One Zen 5 core: 2 x 512-bit FMA per cycle (64 FP32 FLOP) at the
-// machine's sustained clock, as given for this machine.
+// One Zen 5 core as given for this machine: 2 x 512-bit FMA per cycle
+// (64 FP32 FLOP) at 3.5 GHz. (A register-only FMA loop runs faster at boost
+// clock; a broadcast-and-FMA GEMM kernel with data in L1 reaches about this.)
 constexpr double kCorePeakGflops = 225.0;
 // Paper: 2000 episodes x 100 steps, each episode followed by 100 epochs.
 constexpr double kRunEpochs = 200000;

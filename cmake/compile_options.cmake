@@ -8,8 +8,10 @@ function(ppo_tracking_target_options target)
     target_compile_options(${target} PRIVATE -march=native)
   endif()
   if(PPO_TRACKING_SANITIZE)
+    # The same GCC 12 false positive, reported as -Wuninitialized at the
+    # sanitizer build's optimisation level.
     target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer
-                                             -fno-sanitize-recover=all)
+                                             -fno-sanitize-recover=all -Wno-uninitialized)
     target_link_options(${target} PRIVATE -fsanitize=address,undefined)
   endif()
 endfunction()

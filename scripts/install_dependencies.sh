@@ -7,7 +7,7 @@ packages=(
   build-essential cmake
   catkin ros-core-dev python3-rostest python3-rosbag python3-rostopic python3-roslaunch rosout
   ros-std-msgs libstd-msgs-dev ros-rosgraph-msgs libros-rosgraph-msgs-dev libnodeletlib-dev
-  libroslib-dev librostest-dev librosbag-dev
+  libroslib-dev librostest-dev librosbag-dev rosbash
   libeigen3-dev libceres-dev libgtest-dev
   python3-matplotlib python3-numpy python3-yaml python3-torch
 )

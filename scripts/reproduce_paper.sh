@@ -16,7 +16,7 @@ experiments=(smooth discontinuities offsets)
 "$root/scripts/install_dependencies.sh"
 "$root/scripts/build.sh" -j"$(nproc)" >"$root/build/build.log" 2>&1 ||
   { tail -50 "$root/build/build.log"; exit 1; }
-bin="$root/build/ws/devel/lib/ppo_tracking"
+bin="$root/build/.ws/devel/lib/ppo_tracking"
 cd "$root"
 
 for e in "${experiments[@]}"; do

@@ -29,8 +29,9 @@ PiGains loadPiGains(const std::string& path) {
   ConfigSection section = ConfigSection::fromFile(path, "pi_gains");
   PiGains gains;
   section.text("experiment");
-  gains.proportional = section.number("proportional", Range::nonNegative());
-  gains.integral = section.number("integral", Range::nonNegative());
+  // Any finite gains: the unconstrained fit may find a negative K_I.
+  gains.proportional = section.number("proportional", Range::any());
+  gains.integral = section.number("integral", Range::any());
   section.number("mean_training_cost", Range::any());
   section.finish();
   return gains;

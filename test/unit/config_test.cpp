@@ -130,7 +130,7 @@ TEST(Config, PiGainsRoundTripAndValidate) {
   EXPECT_EQ(gains.proportional, 20.88);
   EXPECT_EQ(gains.integral, 11.08);
   const std::string bad =
-      dir.write("bad.yaml", "pi_gains:\n  experiment: smooth\n  proportional: -2\n  integral: 1\n"
+      dir.write("bad.yaml", "pi_gains:\n  experiment: smooth\n  proportional: fast\n  integral: 1\n"
                             "  mean_training_cost: 0\n");
   EXPECT_THROW(loadPiGains(bad), ConfigError);
 }

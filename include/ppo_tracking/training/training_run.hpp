@@ -42,8 +42,23 @@ class TrainingRun {
   long epochs() const { return agent_.epochs(); }
   const ArgumentLayout& layout() const { return layout_; }
 
-  // Plays one episode and its update epochs (and the evaluation when due).
+  // Plays one episode headless: the parts below, acting in-process.
   void trainEpisode();
+
+  // The same episode in parts, for a trainer whose policy acts elsewhere
+  // (the ROS graph): the next training reference; the random stream the
+  // exploring policy samples from, handed to it and taken back afterwards;
+  // the transitions it produced; then the update epochs; then, when due, the
+  // evaluation reward of the mean action on evaluationReference().
+  Reference nextTrainingReference() const;
+  Random::State explorationState() const { return random_.state(); }
+  void setExplorationState(const Random::State& state) { random_ = Random::fromState(state); }
+  void addTransition(const Eigen::VectorXf& argument, float action, float reward,
+                     const Eigen::VectorXf& next_argument, float log_probability, int step);
+  void endEpisode(double training_reward);
+  bool evaluationDue() const;
+  Reference evaluationReference() const { return experiment_.evaluationReference(run_); }
+  void recordEvaluation(double evaluation_reward);
 
   // Episodic reward of the mean action of the current actor on `reference`.
   double evaluate(const Reference& reference);

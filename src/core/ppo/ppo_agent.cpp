@@ -19,17 +19,19 @@ MlpShape criticShape(int dimension, const PpoHyperParameters& parameters) {
                               Activation::NegativeRelu);
 }
 
-void validate(int dimension, const PpoHyperParameters& p) {
+// Returns `dimension` once the hyper-parameters are known to be usable.
+int checkedDimension(int dimension, const PpoHyperParameters& p) {
   if (dimension < 1 || p.batch_size < 1 || p.replay_buffer_size < 1 || p.target_update_period < 1 ||
       !(p.initial_std > 0) || !(p.clip >= 0) || !(p.gae_lambda >= 0 && p.gae_lambda <= 1) ||
       !(p.discount >= 0 && p.discount <= 1))
     throw std::invalid_argument("PPO hyper-parameters out of range");
+  return dimension;
 }
 
 }  // namespace
 
 PpoAgent::PpoAgent(int argument_dimension, const PpoHyperParameters& parameters)
-    : argument_dimension_((validate(argument_dimension, parameters), argument_dimension)),
+    : argument_dimension_(checkedDimension(argument_dimension, parameters)),
       parameters_(parameters),
       policy_(actorShape(argument_dimension, parameters),
               static_cast<float>(std::log(parameters.initial_std))),

@@ -30,7 +30,7 @@ TrainingRun::TrainingRun(const Experiment& experiment, ArgumentLayout layout,
       argument_(layout.dimension()),
       next_argument_(layout.dimension()),
       best_(currentWeights()) {
-  untrained_evaluation_ = evaluate(experiment_.evaluationReference(run_));
+  untrained_evaluation_ = evaluate(evaluationReference());
 }
 
 void TrainingRun::buildArgument(TrackingEnvironment& environment, Eigen::VectorXf& out) {
@@ -38,8 +38,7 @@ void TrainingRun::buildArgument(TrackingEnvironment& environment, Eigen::VectorX
 }
 
 void TrainingRun::trainEpisode() {
-  const int episode = episodes_done_;
-  environment_.reset(experiment_.trainingReference(episode));
+  environment_.reset(nextTrainingReference());
   buildArgument(environment_, argument_);
   double episodic_reward = 0.0;
   while (!environment_.finished()) {
@@ -47,27 +46,47 @@ void TrainingRun::trainEpisode() {
     const PolicyAction<float> action = agent_.act(argument_, true, random_);
     const StepOutcome outcome = environment_.advance(action.action);
     buildArgument(environment_, next_argument_);
-    buffer_.add(argument_, action.action, static_cast<float>(outcome.reward), next_argument_,
-                action.log_probability, episode, step);
+    addTransition(argument_, action.action, static_cast<float>(outcome.reward), next_argument_,
+                  action.log_probability, step);
     episodic_reward += outcome.reward;
     argument_.swap(next_argument_);
   }
+  endEpisode(episodic_reward);
+  if (evaluationDue()) recordEvaluation(evaluate(evaluationReference()));
+}
+
+Reference TrainingRun::nextTrainingReference() const {
+  return experiment_.trainingReference(episodes_done_);
+}
+
+void TrainingRun::addTransition(const Eigen::VectorXf& argument, float action, float reward,
+                                const Eigen::VectorXf& next_argument, float log_probability,
+                                int step) {
+  buffer_.add(argument, action, reward, next_argument, log_probability, episodes_done_, step);
+}
+
+void TrainingRun::endEpisode(double training_reward) {
   for (int epoch = 0; epoch < config_.training.epochs_per_episode; ++epoch)
     agent_.update(buffer_, random_);
   ++episodes_done_;
-
   CurvePoint point;
   point.episode = episodes_done_;
-  point.training_reward = episodic_reward;
-  if (episodes_done_ % config_.training.evaluation_period == 0) {
-    point.evaluation_reward = evaluate(experiment_.evaluationReference(run_));
-    if (point.evaluation_reward > best_evaluation_) {
-      best_evaluation_ = point.evaluation_reward;
-      best_episode_ = episodes_done_;
-      best_ = currentWeights();
-    }
-  }
+  point.training_reward = training_reward;
   curve_.push_back(point);
+}
+
+bool TrainingRun::evaluationDue() const {
+  return episodes_done_ > 0 && episodes_done_ % config_.training.evaluation_period == 0 &&
+         std::isnan(curve_.back().evaluation_reward);
+}
+
+void TrainingRun::recordEvaluation(double evaluation_reward) {
+  curve_.back().evaluation_reward = evaluation_reward;
+  if (evaluation_reward > best_evaluation_) {
+    best_evaluation_ = evaluation_reward;
+    best_episode_ = episodes_done_;
+    best_ = currentWeights();
+  }
 }
 
 double TrainingRun::evaluate(const Reference& reference) {

@@ -68,7 +68,7 @@ TEST(MlpTest, ReluAndNegativeReluHiddenLayersMatchFiniteDifferences) {
   expectGradientsMatchFiniteDifferences(shape);
 }
 
-TEST(MlpTest, KernelSizedLayersMatchFiniteDifferencesInFloatAgainstDouble) {
+TEST(MlpTest, KernelSizedFloatNetworkMatchesDouble) {
   // The float products take the AVX-512 kernel from 16 rows up; compare a
   // float network against the same network in double.
   const MlpShape shape = MlpShape::tanhHidden(3, {37, 45}, 1, Activation::Relu);

@@ -1,0 +1,43 @@
+#pragma once
+
+#include <ros/node_handle.h>
+#include <ros/service_server.h>
+
+#include <cstdint>
+#include <map>
+#include <string>
+
+#include "ppo_tracking/GetStatistics.h"
+
+namespace ppo_tracking::nodes {
+
+// What a node received, rejected and did, served as ~get_statistics. Every
+// rejection is logged with ROS_WARN naming the message, the reason and the
+// offending detail.
+class InputStatistics {
+ public:
+  // Advertises ~get_statistics on the node's private handle.
+  explicit InputStatistics(ros::NodeHandle& private_handle);
+  InputStatistics(const InputStatistics&) = delete;
+  InputStatistics& operator=(const InputStatistics&) = delete;
+
+  void received() { ++received_; }
+  // `reason` is the statistics key ("stale step"); `subject` names the
+  // message ("ClutchTorque (episode 2, step 7)").
+  void reject(const std::string& reason, const std::string& subject, const std::string& detail);
+  void stepped() { ++steps_; }
+  void timedOut() { ++timeouts_; }
+  void missedDeadline() { ++missed_deadlines_; }
+
+ private:
+  bool serve(GetStatistics::Request& request, GetStatistics::Response& response);
+
+  std::uint64_t received_ = 0;
+  std::uint64_t steps_ = 0;
+  std::uint64_t timeouts_ = 0;
+  std::uint64_t missed_deadlines_ = 0;
+  std::map<std::string, std::uint64_t> rejections_;
+  ros::ServiceServer service_;
+};
+
+}  // namespace ppo_tracking::nodes

@@ -1,0 +1,40 @@
+#pragma once
+
+#include <ros/console.h>
+#include <ros/init.h>
+#include <ros/node_handle.h>
+
+#include <exception>
+#include <memory>
+
+namespace ppo_tracking::nodes {
+
+// The main of every node: constructs `Node` from the global and the private
+// node handle, then hands it to `run`. A missing or invalid parameter, or a
+// config file the core refuses, stops the node with ROS_FATAL before it
+// serves anything.
+template <typename Node, typename Run>
+int runNode(int argc, char** argv, const char* name, Run&& run) {
+  ros::init(argc, argv, name);
+  ros::NodeHandle handle;
+  ros::NodeHandle private_handle("~");
+  std::unique_ptr<Node> node;
+  try {
+    node = std::make_unique<Node>(handle, private_handle);
+  } catch (const std::exception& e) {
+    ROS_FATAL("%s", e.what());
+    ros::requestShutdown();
+    return 1;
+  }
+  return run(*node);
+}
+
+template <typename Node>
+int spinNode(int argc, char** argv, const char* name) {
+  return runNode<Node>(argc, argv, name, [](Node&) {
+    ros::spin();
+    return 0;
+  });
+}
+
+}  // namespace ppo_tracking::nodes

@@ -1,0 +1,17 @@
+<!-- The PI controller node with the gains fit_pi_gains wrote. -->
+<launch>
+  <arg name="experiment" doc="smooth | discontinuities | offsets (config/experiments/)"/>
+  <arg name="gains_file" doc="gains YAML of fit_pi_gains"/>
+  <arg name="fit_if_missing" default="false"
+       doc="fit the gains (as fit_pi_gains does, a few seconds) when gains_file does not exist"/>
+  <arg name="torque_subscribers" default="1" doc="clutch_torque subscribers the first torque waits for"/>
+
+  <node name="pi_controller" pkg="ppo_tracking" type="pi_controller" output="screen"
+        required="true">
+    <rosparam file="$(find ppo_tracking)/config/ros/controller_node.yaml" command="load"/>
+    <param name="experiment" value="$(arg experiment)"/>
+    <param name="gains_file" value="$(arg gains_file)"/>
+    <param name="fit_if_missing" value="$(arg fit_if_missing)"/>
+    <param name="expected_subscribers" value="$(arg torque_subscribers)"/>
+  </node>
+</launch>

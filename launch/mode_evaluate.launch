@@ -1,0 +1,19 @@
+<!-- Evaluation: the episode driver plays a reference set through the graph,
+     logs each episodic reward and writes the results JSON; the launch ends
+     when it is done. -->
+<launch>
+  <arg name="experiment" doc="smooth | discontinuities | offsets (config/experiments/)"/>
+  <arg name="reference_set" default="test" doc="training | evaluation | test"/>
+  <arg name="first_reference" default="0" doc="index of the first reference of the set"/>
+  <arg name="episodes" default="100" doc="how many references (episodes) to play"/>
+  <arg name="output" default="" doc="results JSON (none when empty)"/>
+
+  <node name="evaluator" pkg="ppo_tracking" type="evaluator" output="screen" required="true">
+    <rosparam file="$(find ppo_tracking)/config/ros/evaluator_node.yaml" command="load"/>
+    <param name="experiment" value="$(arg experiment)"/>
+    <param name="reference_set" value="$(arg reference_set)"/>
+    <param name="first_reference" value="$(arg first_reference)"/>
+    <param name="episodes" value="$(arg episodes)"/>
+    <param name="output" value="$(arg output)"/>
+  </node>
+</launch>

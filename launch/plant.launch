@@ -1,0 +1,13 @@
+<!-- The drive-train plant node: lock-step (default) or real time. -->
+<launch>
+  <arg name="experiment" doc="smooth | discontinuities | offsets (config/experiments/)"/>
+  <arg name="realtime" default="false" doc="advance on a 100 Hz wall timer instead of per torque"/>
+  <arg name="expected_subscribers" default="2" doc="shaft_speeds subscribers a reset waits for"/>
+
+  <node name="plant" pkg="ppo_tracking" type="plant" output="screen" required="true">
+    <rosparam file="$(find ppo_tracking)/config/ros/plant_node.yaml" command="load"/>
+    <param name="experiment" value="$(arg experiment)"/>
+    <param name="realtime" value="$(arg realtime)"/>
+    <param name="expected_subscribers" value="$(arg expected_subscribers)"/>
+  </node>
+</launch>

@@ -1,0 +1,92 @@
+#include "ppo_tracking/ros/episode_client.hpp"
+
+#include <ros/service.h>
+#include <ros/transport_hints.h>
+
+#include <algorithm>
+
+#include "ppo_tracking/ResetEpisode.h"
+
+namespace ppo_tracking::nodes {
+
+EpisodeClient::EpisodeClient(const ros::NodeHandle& handle, ros::WallDuration episode_timeout)
+    : handle_(handle), episode_timeout_(episode_timeout), spinner_(1, &queue_) {
+  handle_.setCallbackQueue(&queue_);
+  reference_reset_ = handle_.serviceClient<ResetEpisode>("reference/reset_episode");
+  plant_reset_ = handle_.serviceClient<ResetEpisode>("plant/reset_episode");
+  speeds_ = handle_.subscribe("shaft_speeds", 1000, &EpisodeClient::onSpeeds, this,
+                              ros::TransportHints().tcpNoDelay());
+  torque_ = handle_.subscribe("clutch_torque", 1000, &EpisodeClient::onTorque, this,
+                              ros::TransportHints().tcpNoDelay());
+  spinner_.start();
+}
+
+void EpisodeClient::waitForServices(ros::WallDuration timeout) {
+  for (ros::ServiceClient* service : {&reference_reset_, &plant_reset_})
+    if (!ros::service::waitForService(service->getService(),
+                                      static_cast<int>(timeout.toSec() * 1000.0)))
+      throw EpisodeError("service " + service->getService() + " not available after " +
+                         std::to_string(timeout.toSec()) + " s");
+}
+
+void EpisodeClient::reset(ros::ServiceClient& service, const EpisodeSpec& spec) {
+  ResetEpisode reset;
+  reset.request.experiment = spec.experiment;
+  reset.request.reference_set = spec.reference_set;
+  reset.request.reference_index = spec.reference_index;
+  reset.request.episode = spec.episode;
+  if (!service.call(reset)) throw EpisodeError("call of " + service.getService() + " failed");
+  if (!reset.response.ok)
+    throw EpisodeError(service.getService() + " refused episode " + std::to_string(spec.episode) +
+                       ": " + reset.response.message);
+}
+
+PlayedEpisode EpisodeClient::play(const EpisodeSpec& spec) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    episode_ = spec.episode;
+    rewards_.clear();
+    received_.clear();
+    controller_.clear();
+    ended_ = false;
+  }
+  reset(reference_reset_, spec);
+  reset(plant_reset_, spec);  // the plant publishes step 0 before it answers
+
+  std::unique_lock<std::mutex> lock(mutex_);
+  const auto timeout = std::chrono::duration<double>(episode_timeout_.toSec());
+  if (!episode_ended_.wait_for(lock, timeout, [this] { return ended_; }))
+    throw EpisodeError("episode " + std::to_string(spec.episode) + " did not end within " +
+                       std::to_string(episode_timeout_.toSec()) + " s (" +
+                       std::to_string(std::count(received_.begin(), received_.end(), true)) +
+                       " steps received)");
+  const auto missing = std::find(received_.begin(), received_.end(), false);
+  if (missing != received_.end())
+    throw EpisodeError("episode " + std::to_string(spec.episode) + ": no ShaftSpeeds of step " +
+                       std::to_string(missing - received_.begin() + 1));
+  return {rewards_, controller_};
+}
+
+void EpisodeClient::onSpeeds(const ShaftSpeeds::ConstPtr& speeds) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (speeds->episode != episode_) return;
+  if (speeds->step > 0) {
+    if (speeds->step > rewards_.size()) {
+      rewards_.resize(speeds->step);
+      received_.resize(speeds->step, false);
+    }
+    rewards_[speeds->step - 1] = speeds->reward;
+    received_[speeds->step - 1] = true;
+  }
+  if (speeds->episode_end) {
+    ended_ = true;
+    episode_ended_.notify_one();
+  }
+}
+
+void EpisodeClient::onTorque(const ClutchTorque::ConstPtr& torque) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (torque->episode == episode_) controller_ = torque->controller;
+}
+
+}  // namespace ppo_tracking::nodes

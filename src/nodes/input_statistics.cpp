@@ -1,0 +1,30 @@
+#include "ppo_tracking/ros/input_statistics.hpp"
+
+#include <ros/console.h>
+
+namespace ppo_tracking::nodes {
+
+InputStatistics::InputStatistics(ros::NodeHandle& private_handle)
+    : service_(private_handle.advertiseService("get_statistics", &InputStatistics::serve, this)) {}
+
+void InputStatistics::reject(const std::string& reason, const std::string& subject,
+                             const std::string& detail) {
+  ++rejections_[reason];
+  ROS_WARN("rejected %s: %s (%s)", subject.c_str(), reason.c_str(), detail.c_str());
+}
+
+bool InputStatistics::serve(GetStatistics::Request&, GetStatistics::Response& response) {
+  response.received = received_;
+  response.rejected = 0;
+  for (const auto& [reason, count] : rejections_) {
+    response.reasons.push_back(reason);
+    response.counts.push_back(count);
+    response.rejected += count;
+  }
+  response.steps = steps_;
+  response.timeouts = timeouts_;
+  response.missed_deadlines = missed_deadlines_;
+  return true;
+}
+
+}  // namespace ppo_tracking::nodes

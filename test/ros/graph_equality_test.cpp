@@ -1,0 +1,78 @@
+// Same numbers through ROS: episodes played through the graph in lock-step
+// give bitwise the rewards of the headless core's runEpisode on the same
+// references with the same controller.
+#include <gtest/gtest.h>
+#include <ros/ros.h>
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+#include "ppo_tracking/episode_runner.hpp"
+#include "ppo_tracking/experiment.hpp"
+#include "ppo_tracking/pi_controller.hpp"
+#include "ppo_tracking/preview_oracle.hpp"
+#include "ppo_tracking/ros/episode_client.hpp"
+#include "ppo_tracking/ros/experiment_library.hpp"
+#include "ppo_tracking/ros/parameter_reader.hpp"
+
+namespace ppo_tracking {
+namespace {
+
+using nodes::EpisodeClient;
+using nodes::ParameterReader;
+using nodes::PlayedEpisode;
+
+// The controller the graph runs, built headless from the same parameters.
+std::unique_ptr<Controller> headlessController(const ParameterReader& parameters,
+                                               const Experiment& experiment) {
+  const DriveTrainParameters& plant = experiment.plant().drive_train;
+  if (parameters.choice("controller", {"pi", "oracle"}, "pi") == "pi")
+    return std::make_unique<PiController>(loadPiGains(parameters.text("gains_file")),
+                                          plant.input_torque, plant.time_step);
+  return std::make_unique<PreviewOracle>(plant, experiment.config().lag,
+                                         experiment.config().reward_beta,
+                                         parameters.integer("horizon", 0, 100));
+}
+
+TEST(GraphEquality, RewardsMatchTheHeadlessRunBitwise) {
+  const ParameterReader parameters(ros::NodeHandle("~"));
+  const Experiment experiment = nodes::loadExperimentParameter(parameters);
+  const std::unique_ptr<Controller> controller = headlessController(parameters, experiment);
+  const std::vector<Reference> references = experiment.testReferences();
+  const int episodes = parameters.integer("episodes", 1, experiment.config().test_references);
+  TrackingEnvironment environment = experiment.makeEnvironment();
+
+  EpisodeClient client(ros::NodeHandle(), ros::WallDuration(10.0));
+  client.waitForServices(ros::WallDuration(20.0));
+  double max_difference = 0.0;
+  for (int i = 0; i < episodes; ++i) {
+    const auto index = static_cast<std::uint32_t>(i);
+    const PlayedEpisode played = client.play({"", "test", index, index + 1});
+    const Trajectory headless = runEpisode(environment, *controller, references[i]);
+    EXPECT_EQ(played.controller, controller->name());
+    ASSERT_EQ(played.rewards.size(), headless.reward.size()) << "episode " << i;
+    double episodic_reward = 0.0;
+    for (std::size_t k = 0; k < played.rewards.size(); ++k) {
+      EXPECT_EQ(played.rewards[k], headless.reward[k]) << "test reference " << i << " step " << k;
+      max_difference = std::max(max_difference, std::abs(played.rewards[k] - headless.reward[k]));
+      episodic_reward += played.rewards[k];
+    }
+    EXPECT_EQ(episodic_reward, headless.episodic_reward) << "test reference " << i;
+  }
+  ROS_INFO("%s on %d test references of %s: max |reward difference| ROS vs headless = %.3g",
+           controller->name().c_str(), episodes, experiment.name().c_str(), max_difference);
+  char difference[32];
+  std::snprintf(difference, sizeof difference, "%.3g", max_difference);
+  ::testing::Test::RecordProperty("max_reward_difference", difference);
+}
+
+}  // namespace
+}  // namespace ppo_tracking
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "graph_equality_test");
+  ros::NodeHandle handle;  // keeps roscpp alive across the test cases
+  return RUN_ALL_TESTS();
+}

@@ -1,0 +1,165 @@
+// Bad input to the plant: each bad ClutchTorque or ResetEpisode is
+// rejected, counted in ~get_statistics, the node keeps running, and the next
+// valid torque gives exactly the state of a headless environment that never
+// saw the bad value.
+#include <gtest/gtest.h>
+#include <ros/ros.h>
+
+#include <cmath>
+#include <limits>
+#include <memory>
+
+#include "graph_probe.hpp"
+#include "ppo_tracking/ClutchTorque.h"
+#include "ppo_tracking/ResetEpisode.h"
+#include "ppo_tracking/ShaftSpeeds.h"
+#include "ppo_tracking/experiment.hpp"
+#include "ppo_tracking/ros/experiment_library.hpp"
+#include "ppo_tracking/ros/peer_connections.hpp"
+
+namespace ppo_tracking {
+namespace {
+
+constexpr char kStatistics[] = "/plant/get_statistics";
+constexpr double kTimeout = 2.0;  // s
+
+class PlantRejection : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    handle_ = std::make_unique<ros::NodeHandle>();
+    speeds_ = std::make_unique<test::MessageLog<ShaftSpeeds>>(*handle_, "shaft_speeds");
+    torque_ = handle_->advertise<ClutchTorque>("clutch_torque", 100);
+    ASSERT_TRUE(nodes::waitForSubscribers(torque_, 1, ros::WallDuration(10.0)));
+    ASSERT_TRUE(ros::service::waitForService("/plant/reset_episode", 10000));
+  }
+  static void TearDownTestSuite() {
+    speeds_.reset();
+    torque_.shutdown();
+    handle_.reset();
+  }
+
+  // Every test case plays test reference 0 in a new episode.
+  void SetUp() override {
+    episode_ = ++last_episode_;
+    std::string message;
+    ASSERT_TRUE(reset("", episode_, message)) << message;
+    ASSERT_TRUE(speeds_->waitFor(episode_, 0, kTimeout));
+    const Experiment experiment =
+        Experiment::load(nodes::ParameterReader(ros::NodeHandle("~")).configDir(), "smooth");
+    headless_.emplace(experiment.makeEnvironment());
+    headless_->reset(experiment.testReferences()[0]);
+  }
+
+  static bool reset(const std::string& experiment, std::uint32_t episode, std::string& message) {
+    ResetEpisode call;
+    call.request.experiment = experiment;
+    call.request.reference_set = "test";
+    call.request.reference_index = 0;
+    call.request.episode = episode;
+    EXPECT_TRUE(ros::service::call("/plant/reset_episode", call));
+    message = call.response.message;
+    return call.response.ok;
+  }
+
+  static void send(std::uint32_t episode, std::uint32_t step, double capacity_torque) {
+    ClutchTorque torque;
+    torque.episode = episode;
+    torque.step = step;
+    torque.capacity_torque = capacity_torque;
+    torque.controller = "plant_rejection_test";
+    torque_.publish(torque);
+  }
+
+  // A valid torque for the plant's current step k: the plant must answer
+  // with the state the headless environment reaches.
+  void expectValidStep(std::uint32_t step, double capacity_torque) {
+    send(episode_, step, capacity_torque);
+    const std::optional<ShaftSpeeds> speeds = speeds_->waitFor(episode_, step + 1, kTimeout);
+    ASSERT_TRUE(speeds) << "no ShaftSpeeds of step " << step + 1;
+    const double reward = headless_->advance(capacity_torque).reward;
+    EXPECT_EQ(speeds->w_in, headless_->state().input_speed);
+    EXPECT_EQ(speeds->w_out, headless_->state().output_speed);
+    EXPECT_EQ(speeds->reward, reward);
+  }
+
+  void expectRejected(std::uint32_t episode, std::uint32_t step, double capacity_torque,
+                      const std::string& reason) {
+    const std::uint64_t before = test::rejections(test::statistics(kStatistics), reason);
+    send(episode, step, capacity_torque);
+    EXPECT_TRUE(test::waitForRejections(kStatistics, reason, before + 1)) << reason;
+  }
+
+  void expectNoStepAfter(std::uint32_t step) {
+    EXPECT_EQ(speeds_->count(episode_, step + 1), 0u) << "the plant advanced past step " << step;
+  }
+
+  static inline std::unique_ptr<ros::NodeHandle> handle_;
+  static inline std::unique_ptr<test::MessageLog<ShaftSpeeds>> speeds_;
+  static inline ros::Publisher torque_;
+  static inline std::uint32_t last_episode_ = 0;
+  std::uint32_t episode_ = 0;
+  std::optional<TrackingEnvironment> headless_;
+};
+
+TEST_F(PlantRejection, NanTorque) {
+  expectRejected(episode_, 0, std::numeric_limits<double>::quiet_NaN(),
+                 "non-finite capacity torque");
+  expectNoStepAfter(0);
+  expectValidStep(0, 20.0);
+}
+
+TEST_F(PlantRejection, InfiniteTorque) {
+  expectRejected(episode_, 0, std::numeric_limits<double>::infinity(),
+                 "non-finite capacity torque");
+  expectNoStepAfter(0);
+  expectValidStep(0, 20.0);
+}
+
+TEST_F(PlantRejection, NegativeTorque) {
+  expectRejected(episode_, 0, -5.0, "negative capacity torque");
+  expectNoStepAfter(0);
+  expectValidStep(0, 20.0);
+}
+
+TEST_F(PlantRejection, StaleStep) {
+  expectValidStep(0, 25.0);
+  expectRejected(episode_, 0, 30.0, "stale step");
+  expectNoStepAfter(1);
+  expectValidStep(1, 20.0);
+}
+
+TEST_F(PlantRejection, FutureStep) {
+  expectRejected(episode_, 5, 30.0, "future step");
+  expectNoStepAfter(0);
+  expectValidStep(0, 20.0);
+}
+
+TEST_F(PlantRejection, OtherEpisode) {
+  expectRejected(episode_ - 1, 0, 30.0, "other episode");
+  expectRejected(episode_ + 1, 0, 30.0, "other episode");
+  expectNoStepAfter(0);
+  expectValidStep(0, 20.0);
+}
+
+TEST_F(PlantRejection, ResetWithUnknownExperiment) {
+  const std::uint64_t before =
+      test::rejections(test::statistics(kStatistics), "unknown experiment");
+  std::string message;
+  EXPECT_FALSE(reset("no_such_experiment", episode_ + 1, message));
+  EXPECT_NE(message.find("no_such_experiment"), std::string::npos) << message;
+  EXPECT_EQ(test::rejections(test::statistics(kStatistics), "unknown experiment"), before + 1);
+  // The plant is still in its episode, at step 0.
+  expectValidStep(0, 20.0);
+}
+
+}  // namespace
+}  // namespace ppo_tracking
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "plant_rejection_test");
+  ros::NodeHandle handle;  // keeps roscpp alive across the test cases
+  ros::AsyncSpinner spinner(1);
+  spinner.start();
+  return RUN_ALL_TESTS();
+}
