@@ -16,9 +16,12 @@ namespace ppo_tracking {
 enum class ArgumentKind { Current = 0, Global = 1, Residual = 2 };
 
 struct ArgumentCentring {
-  double input_speed = 209.0;   // subtracted from w_in and global r_k+j
-  double output_speed = 10.0;   // subtracted from w_out
+  double input_speed = 209.0;  // subtracted from w_in and global r_k+j
+  double output_speed = 10.0;  // subtracted from w_out
 };
+
+// "CPPO", "GPPO3", "RPPO1"
+std::string argumentName(ArgumentKind kind, int horizon);
 
 class ArgumentLayout {
  public:

@@ -11,7 +11,13 @@ namespace ppo_tracking {
 
 class BinaryFormatError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  enum class Reason { BadMagic, UnsupportedVersion, Truncated, BadChecksum, Malformed };
+  BinaryFormatError(Reason reason, const std::string& message)
+      : std::runtime_error(message), reason_(reason) {}
+  Reason reason() const { return reason_; }
+
+ private:
+  Reason reason_;
 };
 
 // Little-endian binary payloads framed as
@@ -63,7 +69,8 @@ class BinaryReader {
   void getArray(T* data, std::size_t count, const std::string& what) {
     const auto stored = get<std::uint64_t>();
     if (stored != count)
-      fail(what + " holds " + std::to_string(stored) + " values, expected " + std::to_string(count));
+      fail(what + " holds " + std::to_string(stored) + " values, expected " +
+           std::to_string(count));
     std::memcpy(data, take(count * sizeof(T)), count * sizeof(T));
   }
   template <typename T>

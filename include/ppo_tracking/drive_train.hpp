@@ -79,8 +79,8 @@ class DriveTrain {
 
   // Advances one step with the clutch torque T_cl (from clutchTorque()).
   State step(const State& x, T clutch_torque) const {
-    const T applied =
-        lag_enabled_ ? T(lag_a_) * x.lagged_torque + T(1.0 - lag_a_) * clutch_torque : clutch_torque;
+    const T applied = lag_enabled_ ? T(lag_a_) * x.lagged_torque + T(1.0 - lag_a_) * clutch_torque
+                                   : clutch_torque;
     return {x.input_speed + T(b1_in_) * applied + T(b2_in_ * p_.input_torque),
             T(decay_) * x.output_speed + T(b1_out_) * applied, applied};
   }

@@ -15,10 +15,10 @@ namespace ppo_tracking {
 // controllers see. The reward is always computed on the true state.
 struct PlantDisturbance {
   std::string name = "nominal";
-  double input_inertia_scale = 1.0;   // true J_in = scale * nominal
-  double output_damping_scale = 1.0;  // true eta = scale * nominal
+  double input_inertia_scale = 1.0;                                 // true J_in = scale * nominal
+  double output_damping_scale = 1.0;                                // true eta = scale * nominal
   double capacity_limit = std::numeric_limits<double>::infinity();  // Nm
-  double measurement_noise = 0.0;     // std of Gaussian noise on w_in, w_out, rad/s
+  double measurement_noise = 0.0;  // std of Gaussian noise on w_in, w_out, rad/s
 };
 
 // The true plant under a disturbance.

@@ -35,15 +35,15 @@ class Reference {
 };
 
 struct ReferenceConfig {
-  std::string class_name;          // smooth | offsets | discontinuities | csv
-  int steps = 100;                 // K
-  int knots = 8;                   // spline knots, equally spaced over the episode
-  double knot_amplitude = 1.0;     // knot value = offset + U[0, amplitude)
+  std::string class_name;       // smooth | offsets | discontinuities | csv
+  int steps = 100;              // K
+  int knots = 8;                // spline knots, equally spaced over the episode
+  double knot_amplitude = 1.0;  // knot value = offset + U[0, amplitude)
   std::vector<double> offsets{209.0};
-  int min_jumps = 1;               // discontinuities: sign changes ~ U{min..max}
+  int min_jumps = 1;  // discontinuities: sign changes ~ U{min..max}
   int max_jumps = 19;
-  double jump_amplitude = 0.5;     // square-wave amplitude
-  std::string csv_path;            // csv: a recorded profile
+  double jump_amplitude = 0.5;  // square-wave amplitude
+  std::string csv_path;         // csv: a recorded profile
 };
 
 // A family of references; reference `index` of the set named by `seed` is
@@ -57,8 +57,7 @@ class ReferenceClass {
 
 // Throws std::invalid_argument for an unknown class or inconsistent numbers;
 // `time_step` resamples timed CSV profiles.
-std::unique_ptr<ReferenceClass> makeReferenceClass(const ReferenceConfig& config,
-                                                   double time_step);
+std::unique_ptr<ReferenceClass> makeReferenceClass(const ReferenceConfig& config, double time_step);
 
 std::vector<Reference> generateReferences(const ReferenceClass& references, std::uint64_t seed,
                                           int count);

@@ -42,16 +42,18 @@ int ArgumentLayout::dimension() const {
   return 0;
 }
 
-std::string ArgumentLayout::name() const {
-  switch (kind_) {
+std::string ArgumentLayout::name() const { return argumentName(kind_, horizon_); }
+
+std::string argumentName(ArgumentKind kind, int horizon) {
+  switch (kind) {
     case ArgumentKind::Current:
       return "CPPO";
     case ArgumentKind::Global:
-      return "GPPO" + std::to_string(horizon_);
+      return "GPPO" + std::to_string(horizon);
     case ArgumentKind::Residual:
-      return "RPPO" + std::to_string(horizon_);
+      return "RPPO" + std::to_string(horizon);
   }
-  return "";
+  return "argument kind " + std::to_string(static_cast<int>(kind));
 }
 
 }  // namespace ppo_tracking

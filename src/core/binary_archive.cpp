@@ -1,5 +1,7 @@
 #include "ppo_tracking/binary_archive.hpp"
 
+#include <algorithm>
+
 namespace ppo_tracking {
 
 namespace {
@@ -31,30 +33,35 @@ std::string BinaryWriter::frame(const char (&magic)[9], std::uint32_t version) c
 BinaryReader::BinaryReader(const std::string& content, const char (&magic)[9],
                            std::uint32_t version, std::string name)
     : name_(std::move(name)) {
-  if (content.size() < kMagicBytes || std::memcmp(content.data(), magic, kMagicBytes) != 0)
-    throw BinaryFormatError(name_ + ": bad magic (expected '" + std::string(magic) + "')");
-  if (content.size() < kHeaderBytes) throw BinaryFormatError(name_ + ": truncated inside its header");
+  using Reason = BinaryFormatError::Reason;
+  const std::size_t compared = std::min(content.size(), kMagicBytes);
+  if (std::memcmp(content.data(), magic, compared) != 0)
+    throw BinaryFormatError(Reason::BadMagic,
+                            name_ + ": bad magic (expected '" + std::string(magic) + "')");
+  if (content.size() < kHeaderBytes)
+    throw BinaryFormatError(Reason::Truncated, name_ + ": truncated inside its header");
   std::uint32_t stored_version;
   std::uint64_t payload_bytes;
   std::memcpy(&stored_version, content.data() + kMagicBytes, sizeof stored_version);
   std::memcpy(&payload_bytes, content.data() + kMagicBytes + sizeof stored_version,
               sizeof payload_bytes);
   if (stored_version != version)
-    throw BinaryFormatError(name_ + ": format version " + std::to_string(stored_version) +
-                            ", this build reads version " + std::to_string(version));
+    throw BinaryFormatError(Reason::UnsupportedVersion,
+                            name_ + ": format version " + std::to_string(stored_version) +
+                                ", this build reads version " + std::to_string(version));
   const std::size_t available = content.size() - kHeaderBytes;
   if (available < sizeof(std::uint64_t) || payload_bytes > available - sizeof(std::uint64_t))
-    throw BinaryFormatError(name_ + ": truncated (" + std::to_string(content.size()) +
-                            " bytes, header announces " +
-                            std::to_string(kHeaderBytes + payload_bytes + sizeof(std::uint64_t)) +
-                            ")");
+    throw BinaryFormatError(
+        Reason::Truncated,
+        name_ + ": truncated (" + std::to_string(content.size()) + " bytes, header announces " +
+            std::to_string(kHeaderBytes + payload_bytes + sizeof(std::uint64_t)) + ")");
   if (payload_bytes != available - sizeof(std::uint64_t))
-    throw BinaryFormatError(name_ + ": unexpected bytes after the checksum");
+    throw BinaryFormatError(Reason::Malformed, name_ + ": unexpected bytes after the checksum");
   payload_ = content.substr(kHeaderBytes, payload_bytes);
   std::uint64_t checksum;
   std::memcpy(&checksum, content.data() + kHeaderBytes + payload_bytes, sizeof checksum);
   if (checksum != fnv1a64(payload_.data(), payload_.size()))
-    throw BinaryFormatError(name_ + ": checksum mismatch (file damaged)");
+    throw BinaryFormatError(Reason::BadChecksum, name_ + ": checksum mismatch (file damaged)");
 }
 
 const char* BinaryReader::take(std::size_t bytes) {
@@ -70,7 +77,7 @@ void BinaryReader::expectEnd() {
 }
 
 void BinaryReader::fail(const std::string& what) const {
-  throw BinaryFormatError(name_ + " is malformed: " + what);
+  throw BinaryFormatError(BinaryFormatError::Reason::Malformed, name_ + " is malformed: " + what);
 }
 
 }  // namespace ppo_tracking

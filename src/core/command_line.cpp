@@ -60,7 +60,9 @@ std::string CommandLine::text(const std::string& name) const {
   return it->second.value;
 }
 
-int CommandLine::integer(const std::string& name) const { return parseInteger(text(name), "--" + name); }
+int CommandLine::integer(const std::string& name) const {
+  return parseInteger(text(name), "--" + name);
+}
 
 int parseInteger(const std::string& value, const std::string& what) {
   char* end = nullptr;

@@ -90,17 +90,16 @@ const YamlNode& ConfigSection::require(const std::string& key, YamlNode::Kind ki
   return *value;
 }
 
-double ConfigSection::parseNumber(const YamlNode& node, const std::string& key,
-                                  Range range) const {
+double ConfigSection::parseNumber(const YamlNode& node, const std::string& key, Range range) const {
   const std::string& text = node.scalar();
   char* end = nullptr;
   errno = 0;
   const double value = std::strtod(text.c_str(), &end);
-  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE ||
-      !std::isfinite(value))
+  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(value))
     fail(key, "expected a finite number, got '" + text + "'");
   const bool low = range.min_exclusive ? value <= range.min : value < range.min;
-  if (low || value > range.max) fail(key, "value " + text + " out of range, must be " + describe(range));
+  if (low || value > range.max)
+    fail(key, "value " + text + " out of range, must be " + describe(range));
   return value;
 }
 

@@ -13,9 +13,9 @@ std::vector<NamedController> makeControllers(const Experiment& experiment,
   const DriveTrainParameters& plant = experiment.plant().drive_train;
   std::vector<NamedController> controllers;
   if (!pi_gains_path.empty())
-    controllers.push_back({"PI", std::make_unique<PiController>(loadPiGains(pi_gains_path),
-                                                                plant.input_torque,
-                                                                plant.time_step)});
+    controllers.push_back(
+        {"PI", std::make_unique<PiController>(loadPiGains(pi_gains_path), plant.input_torque,
+                                              plant.time_step)});
   for (const int horizon : oracle_horizons) {
     auto oracle = std::make_unique<PreviewOracle>(plant, experiment.config().lag,
                                                   experiment.config().reward_beta, horizon);

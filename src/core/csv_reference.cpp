@@ -17,8 +17,7 @@ double parseField(const std::string& text, const std::string& where, const char*
   char* end = nullptr;
   errno = 0;
   const double value = std::strtod(text.c_str(), &end);
-  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE ||
-      !std::isfinite(value))
+  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(value))
     throw CsvReferenceError(where + ": " + column + " '" + text + "' is not a finite number");
   return value;
 }
@@ -84,7 +83,8 @@ CsvReference::CsvReference(const std::string& path, double time_step) {
   for (int k = 0; k <= steps; ++k) {
     const double t = start + k * time_step;
     while (segment + 2 < keys.size() && keys[segment + 1] < t) ++segment;
-    const double w = std::clamp((t - keys[segment]) / (keys[segment + 1] - keys[segment]), 0.0, 1.0);
+    const double w =
+        std::clamp((t - keys[segment]) / (keys[segment + 1] - keys[segment]), 0.0, 1.0);
     values_.push_back((1.0 - w) * values[segment] + w * values[segment + 1]);
   }
 }

@@ -11,9 +11,8 @@ double play(TrackingEnvironment& environment, Controller& controller, const Refe
   controller.reset();
   double sum = 0.0;
   while (!environment.finished()) {
-    const double capacity =
-        controller.capacityTorque(environment.observation(),
-                                   environment.horizon(controller.horizon()));
+    const double capacity = controller.capacityTorque(environment.observation(),
+                                                      environment.horizon(controller.horizon()));
     const StepOutcome outcome = environment.advance(capacity);
     record(capacity, outcome);
     sum += outcome.reward;

@@ -26,7 +26,8 @@ Eigen::VectorXd solveNonnegativeLeastSquares(const Eigen::MatrixXd& a, const Eig
   const int n = static_cast<int>(a.cols());
   const double tolerance = 1e-12 * (1.0 + a.norm() * b.norm());
   Eigen::VectorXd x = Eigen::VectorXd::Zero(n);
-  Eigen::Array<bool, Eigen::Dynamic, 1> passive = Eigen::Array<bool, Eigen::Dynamic, 1>::Constant(n, false);
+  Eigen::Array<bool, Eigen::Dynamic, 1> passive =
+      Eigen::Array<bool, Eigen::Dynamic, 1>::Constant(n, false);
   for (int outer = 0; outer < 3 * n + 10; ++outer) {
     const Eigen::VectorXd w = a.transpose() * (b - a * x);
     int best = -1;

@@ -48,7 +48,8 @@ class PiEpisodesCost {
       auto state = plant.initialState(T(reference.initialInputSpeed()));
       pi.reset();
       for (int k = 0; k < reference.steps(); ++k) {
-        const T clutch = plant.clutchTorque(state, pi.capacityTorque(state.input_speed, reference.at(k)));
+        const T clutch =
+            plant.clutchTorque(state, pi.capacityTorque(state.input_speed, reference.at(k)));
         state = plant.step(state, clutch);
         sum -= trackingReward(state.input_speed, reference.at(k + 1), clutch, beta, p.input_torque);
       }
@@ -110,9 +111,8 @@ PiFitResult PiGainFit::fit() const {
 
   const auto refine_start = std::chrono::steady_clock::now();
   double parameters[2] = {result.grid_gains.proportional, result.grid_gains.integral};
-  ceres::GradientProblem problem(
-      new ceres::AutoDiffFirstOrderFunction<PiEpisodesCost, 2>(
-          new PiEpisodesCost(experiment_, references_)));
+  ceres::GradientProblem problem(new ceres::AutoDiffFirstOrderFunction<PiEpisodesCost, 2>(
+      new PiEpisodesCost(experiment_, references_)));
   ceres::GradientProblemSolver::Options options;
   options.line_search_direction_type = ceres::LBFGS;
   options.max_num_iterations = config_.max_iterations;

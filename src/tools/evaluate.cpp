@@ -9,8 +9,8 @@
 
 #include "ppo_tracking/atomic_file.hpp"
 #include "ppo_tracking/command_line.hpp"
-#include "ppo_tracking/evaluation.hpp"
 #include "ppo_tracking/controller_set.hpp"
+#include "ppo_tracking/evaluation.hpp"
 #include "ppo_tracking/plant_disturbance.hpp"
 
 using namespace ppo_tracking;
@@ -23,7 +23,9 @@ int main(int argc, char** argv) {
         .option("config-dir", defaultConfigDir(), "folder with plant.yaml and experiments/")
         .option("pi-gains", "", "PI gains YAML from fit_pi_gains (no PI row when empty)")
         .option("oracle-horizons", "1", "comma-separated preview horizons N of the oracle rows")
-        .option("policies", "", "comma-separated LABEL=WEIGHTS or WEIGHTS (label: its argument); one label pools runs")
+        .option(
+            "policies", "",
+            "comma-separated LABEL=WEIGHTS or WEIGHTS (label: its argument); one label pools runs")
         .option("robustness", "", "robustness study YAML: score every row on each scenario")
         .option("output", "",
                 "JSON file for the table (default: results/<experiment>/evaluation.json)");

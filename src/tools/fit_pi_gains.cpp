@@ -13,7 +13,8 @@ int main(int argc, char** argv) {
                     "Grid search over (K_P, K_I), then Ceres LBFGS, minimising the mean cost over "
                     "the experiment's training references.");
     cli.option("experiment", "smooth", "experiment name or YAML path")
-        .option("config-dir", defaultConfigDir(), "folder with plant.yaml, pi_fit.yaml, experiments/")
+        .option("config-dir", defaultConfigDir(),
+                "folder with plant.yaml, pi_fit.yaml, experiments/")
         .option("output", "", "gains YAML to write (default: results/pi_gains/<experiment>.yaml)")
         .flag("quiet", "print the result only, not Ceres' full report");
     if (!cli.parse(argc, argv)) return 0;
@@ -30,8 +31,8 @@ int main(int argc, char** argv) {
                 result.grid_seconds);
     if (!cli.isSet("quiet")) std::cout << result.ceres_report << "\n";
     std::printf("final gains:   K_P = %.4f  K_I = %.4f  cost = %.9g  |grad| = %.3g  (%.2f s)\n",
-                result.gains.proportional, result.gains.integral, result.cost,
-                result.gradient_norm, result.refine_seconds);
+                result.gains.proportional, result.gains.integral, result.cost, result.gradient_norm,
+                result.refine_seconds);
 
     std::string output = cli.text("output");
     if (output.empty()) output = "results/pi_gains/" + experiment.name() + ".yaml";

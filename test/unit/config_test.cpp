@@ -79,7 +79,8 @@ TEST(Config, PlantErrorsNameFileLineAndKey) {
                    "plant.input_inertia: value -1 out of range, must be > 0");
   expectPlantError("  time_step: 0.01", "  time_step: 0", "plant.time_step: value 0 out of range");
   expectPlantError("  output_damping: 2.0", "  output_damping: nan", "expected a finite number");
-  expectPlantError("  transmission_ratio: 10.02   # theta\n", "", "plant.transmission_ratio: missing key");
+  expectPlantError("  transmission_ratio: 10.02   # theta\n", "",
+                   "plant.transmission_ratio: missing key");
   expectPlantError("  input_torque: 20.0", "  input_torque: 20.0\n  input_torqe: 3",
                    "plant.input_torqe: unknown key");
   expectPlantError("    input_speed: 209.0", "    input_speed: [209.0]",
@@ -92,12 +93,14 @@ TEST(Config, PlantErrorsNameFileLineAndKey) {
 TEST(Config, ExperimentErrorsNameFileLineAndKey) {
   expectExperimentError("class: discontinuities", "class: zigzag",
                         "experiment.reference.class: unknown value 'zigzag', expected one of");
-  expectExperimentError("steps: 100", "steps: 1.5", "experiment.reference.steps: expected an integer");
+  expectExperimentError("steps: 100", "steps: 1.5",
+                        "experiment.reference.steps: expected an integer");
   expectExperimentError("knots: 8", "knots: 2", "experiment.reference.knots: value 2 out of range");
   expectExperimentError("max_jumps: 19", "max_jumps: 0", "experiment.reference.max_jumps");
   expectExperimentError("offsets: [209.0]", "offsets: []", "expected at least 1 values");
   expectExperimentError("offsets: [209.0]", "offsets: [209.0, x]", "got 'x'");
-  expectExperimentError("enabled: true", "enabled: yes", "experiment.lag.enabled: expected true or false");
+  expectExperimentError("enabled: true", "enabled: yes",
+                        "experiment.lag.enabled: expected true or false");
   expectExperimentError("reward_beta: 0.000333333333333333", "reward_beta: -1",
                         "experiment.reward_beta: value -1 out of range");
   expectExperimentError("test: 3001", "test: 1001", "seeds must differ");
@@ -106,14 +109,17 @@ TEST(Config, ExperimentErrorsNameFileLineAndKey) {
 }
 
 TEST(Config, MalformedYamlIsAnErrorWithLine) {
-  expectPlantError("  input_inertia: 0.209 ", "\tinput_inertia: 0.209 ", "edited.yaml:4: tab character");
+  expectPlantError("  input_inertia: 0.209 ", "\tinput_inertia: 0.209 ",
+                   "edited.yaml:4: tab character");
   expectPlantError("  input_torque: 20.0", "  input_torque: 20.0\n  input_torque: 21.0",
                    "edited.yaml:8: duplicate key 'input_torque'");
-  expectPlantError("  input_torque: 20.0", "  input_torque 20.0", "edited.yaml:7: expected 'key: value'");
+  expectPlantError("  input_torque: 20.0", "  input_torque 20.0",
+                   "edited.yaml:7: expected 'key: value'");
   expectPlantError("  input_torque: 20.0", "     input_torque: 20.0", "unexpected indentation");
   expectPlantError("  input_torque: 20.0", "  input_torque: [20.0", "unterminated flow sequence");
   expectPlantError("  input_torque: 20.0", "  input_torque: \"20.0", "unterminated quoted string");
-  expectPlantError("  input_torque: 20.0", "  input_torque: {a: 1}", "flow mappings are not supported");
+  expectPlantError("  input_torque: 20.0", "  input_torque: {a: 1}",
+                   "flow mappings are not supported");
 }
 
 TEST(Config, MissingOrEmptyFileIsAnError) {
@@ -130,8 +136,9 @@ TEST(Config, PiGainsRoundTripAndValidate) {
   EXPECT_EQ(gains.proportional, 20.88);
   EXPECT_EQ(gains.integral, 11.08);
   const std::string bad =
-      dir.write("bad.yaml", "pi_gains:\n  experiment: smooth\n  proportional: fast\n  integral: 1\n"
-                            "  mean_training_cost: 0\n");
+      dir.write("bad.yaml",
+                "pi_gains:\n  experiment: smooth\n  proportional: fast\n  integral: 1\n"
+                "  mean_training_cost: 0\n");
   EXPECT_THROW(loadPiGains(bad), ConfigError);
 }
 

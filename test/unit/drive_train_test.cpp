@@ -84,9 +84,10 @@ TEST(DriveTrain, LagMatchesFirstOrderFilterFormula) {
     const double falling = (filtered - input) * a + input;
     filtered = input > filtered ? rising : falling;
     EXPECT_NEAR(next.lagged_torque, filtered, 1e-12);
-    EXPECT_NEAR(next.input_speed,
-                x.input_speed + kPlant.time_step / kPlant.input_inertia * (kPlant.input_torque - filtered),
-                1e-12);
+    EXPECT_NEAR(
+        next.input_speed,
+        x.input_speed + kPlant.time_step / kPlant.input_inertia * (kPlant.input_torque - filtered),
+        1e-12);
     x = next;
   }
 }

@@ -69,10 +69,11 @@ TEST(PiGainFit, AutomaticGradientMatchesFiniteDifferences) {
   const std::vector<double> g = fit.gradient(at);
   const double h = 1e-5;
   const double dp = (fit.cost({at.proportional + h, at.integral}) -
-                     fit.cost({at.proportional - h, at.integral})) / (2 * h);
-  const double di =
-      (fit.cost({at.proportional, at.integral + h}) - fit.cost({at.proportional, at.integral - h})) /
-      (2 * h);
+                     fit.cost({at.proportional - h, at.integral})) /
+                    (2 * h);
+  const double di = (fit.cost({at.proportional, at.integral + h}) -
+                     fit.cost({at.proportional, at.integral - h})) /
+                    (2 * h);
   EXPECT_NEAR(g[0], dp, 1e-5 * (1.0 + std::abs(dp)));
   EXPECT_NEAR(g[1], di, 1e-5 * (1.0 + std::abs(di)));
 }

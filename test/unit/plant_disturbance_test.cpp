@@ -35,13 +35,15 @@ TEST(PlantDisturbance, ShippedStudyLoads) {
 TEST(PlantDisturbance, RejectsBadScenario) {
   TemporaryDirectory dir;
   const std::string path = dir.write(
-      "r.yaml", "robustness:\n  noise_seed: 1\n  scenarios:\n    a:\n      input_inertia_scal: 1.1\n");
+      "r.yaml",
+      "robustness:\n  noise_seed: 1\n  scenarios:\n    a:\n      input_inertia_scal: 1.1\n");
   try {
     loadRobustnessStudy(path);
     FAIL();
   } catch (const ConfigError& error) {
-    EXPECT_NE(std::string(error.what()).find("robustness.scenarios.a.input_inertia_scal: unknown key"),
-              std::string::npos)
+    EXPECT_NE(
+        std::string(error.what()).find("robustness.scenarios.a.input_inertia_scal: unknown key"),
+        std::string::npos)
         << error.what();
   }
 }

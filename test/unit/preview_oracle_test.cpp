@@ -24,7 +24,9 @@ class ConstantTorque : public Controller {
   double torque_;
 };
 
-Experiment experiment(const std::string& name) { return Experiment::load(defaultConfigDir(), name); }
+Experiment experiment(const std::string& name) {
+  return Experiment::load(defaultConfigDir(), name);
+}
 
 TEST(NonnegativeLeastSquares, MatchesUnconstrainedSolutionWhenFeasible) {
   Eigen::MatrixXd a(3, 2);
@@ -43,8 +45,10 @@ TEST(NonnegativeLeastSquares, SatisfiesKarushKuhnTuckerConditions) {
   const Eigen::VectorXd w = a.transpose() * (b - a * x);
   for (int j = 0; j < 3; ++j) {
     EXPECT_GE(x(j), 0.0);
-    if (x(j) > 0) EXPECT_NEAR(w(j), 0.0, 1e-10);
-    else EXPECT_LE(w(j), 1e-10);
+    if (x(j) > 0)
+      EXPECT_NEAR(w(j), 0.0, 1e-10);
+    else
+      EXPECT_LE(w(j), 1e-10);
   }
 }
 

@@ -62,7 +62,5 @@ void writeWeightsFile(const std::string& path, const PolicyWeights& weights);
 PolicyWeights readWeightsFile(const std::string& path,
                               const std::optional<WeightsExpectation>& expected = std::nullopt);
 
-// "CPPO", "GPPO3", "RPPO1"
-std::string argumentName(ArgumentKind kind, int horizon);
 
 }  // namespace ppo_tracking

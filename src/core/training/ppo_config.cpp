@@ -15,7 +15,8 @@ PpoConfig loadPpoConfig(const std::string& path) {
   a.actor_learning_rate = ppo.number("actor_learning_rate", Range::positive());
   a.critic_learning_rate = ppo.number("critic_learning_rate", Range::positive());
   a.batch_size = static_cast<int>(ppo.integer("batch_size", 1, 1000000));
-  a.replay_buffer_size = static_cast<int>(ppo.integer("replay_buffer_size", a.batch_size, 100000000));
+  a.replay_buffer_size =
+      static_cast<int>(ppo.integer("replay_buffer_size", a.batch_size, 100000000));
   a.initial_std = ppo.number("initial_std", Range::positive());
   a.clip = ppo.number("clip", Range::between(0.0, 1.0));
   a.target_smoothing = ppo.number("target_smoothing", Range::between(0.0, 1.0));

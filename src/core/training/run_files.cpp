@@ -40,18 +40,30 @@ void writeRunSummary(const std::string& path, const RunSummary& s) {
   const RewardStatistics test = rewardStatistics(s.test_rewards);
   JsonWriter json;
   json.beginObject()
-      .key("experiment").value(s.experiment)
-      .key("argument").value(s.argument)
-      .key("run").value(s.run)
-      .key("episodes").value(s.episodes)
-      .key("epochs").value(s.epochs)
-      .key("untrained_evaluation_reward").value(s.untrained_evaluation)
-      .key("best_episode").value(s.best_episode)
-      .key("best_evaluation_reward").value(s.best_evaluation)
-      .key("seconds").value(s.seconds)
-      .key("test_mean").value(test.mean)
-      .key("test_std").value(test.std)
-      .key("test_rewards").values(s.test_rewards)
+      .key("experiment")
+      .value(s.experiment)
+      .key("argument")
+      .value(s.argument)
+      .key("run")
+      .value(s.run)
+      .key("episodes")
+      .value(s.episodes)
+      .key("epochs")
+      .value(s.epochs)
+      .key("untrained_evaluation_reward")
+      .value(s.untrained_evaluation)
+      .key("best_episode")
+      .value(s.best_episode)
+      .key("best_evaluation_reward")
+      .value(s.best_evaluation)
+      .key("seconds")
+      .value(s.seconds)
+      .key("test_mean")
+      .value(test.mean)
+      .key("test_std")
+      .value(test.std)
+      .key("test_rewards")
+      .values(s.test_rewards)
       .endObject();
   writeFileAtomically(path, json.str());
 }
@@ -60,14 +72,16 @@ std::string describeConfig(const std::string& plant_yaml, const std::string& exp
                            const PpoConfig& config) {
   const auto list = [](const std::vector<int>& sizes) {
     std::string text = "[";
-    for (std::size_t i = 0; i < sizes.size(); ++i) text += (i ? ", " : "") + std::to_string(sizes[i]);
+    for (std::size_t i = 0; i < sizes.size(); ++i)
+      text += (i ? ", " : "") + std::to_string(sizes[i]);
     return text + "]";
   };
   const PpoHyperParameters& a = config.agent;
   const TrainingProtocol& t = config.training;
   std::ostringstream out;
   out.precision(17);
-  out << plant_yaml << "\n" << experiment_yaml << "\n"
+  out << plant_yaml << "\n"
+      << experiment_yaml << "\n"
       << "ppo:\n"
       << "  actor_hidden_sizes: " << list(a.actor_hidden_sizes) << "\n"
       << "  critic_hidden_sizes: " << list(a.critic_hidden_sizes) << "\n"

@@ -96,12 +96,9 @@ double TrainingRun::evaluate(const Reference& reference) {
 }
 
 PolicyWeights TrainingRun::currentWeights() const {
-  return {layout_.kind(),
-          layout_.horizon(),
-          layout_.centring(),
-          agent_.policy().meanNetwork(),
-          agent_.policy().logStd(),
-          agent_.critic()};
+  return {layout_.kind(),           layout_.horizon(),
+          layout_.centring(),       agent_.policy().meanNetwork(),
+          agent_.policy().logStd(), agent_.critic()};
 }
 
 std::vector<double> TrainingRun::testRewards() const {

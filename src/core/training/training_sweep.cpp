@@ -47,11 +47,10 @@ void trainRun(const TrainingJob& job, const SweepOptions& options,
   const auto start = std::chrono::steady_clock::now();
   TrainingRun run(experiment, layout, options.config, job.run);
   if (std::filesystem::exists(files.checkpoint())) run.loadCheckpoint(files.checkpoint());
-  writeFileAtomically(
-      files.config(),
-      describeConfig(readFile(options.config_dir + "/plant.yaml"),
-                     readFile(options.config_dir + "/experiments/" + job.experiment + ".yaml"),
-                     options.config));
+  writeFileAtomically(files.config(), describeConfig(readFile(options.config_dir + "/plant.yaml"),
+                                                     readFile(options.config_dir + "/experiments/" +
+                                                              job.experiment + ".yaml"),
+                                                     options.config));
   const TrainingProtocol& protocol = options.config.training;
   while (!run.trainingDone()) {
     run.trainEpisode();

@@ -28,10 +28,11 @@ TEST(LearningSmoke, ResidualPreviewLearnsAndBeatsCurrentReferenceBaseline) {
   const auto cppo = train("CPPO");
   const double rppo_test = meanTestReward(*rppo);
   const double cppo_test = meanTestReward(*cppo);
-  std::printf("untrained evaluation %.4g, RPPO1 best evaluation %.4g (episode %d), test %.4g; "
-              "CPPO test %.4g\n",
-              rppo->untrainedEvaluation(), rppo->bestEvaluation(), rppo->bestEpisode(), rppo_test,
-              cppo_test);
+  std::printf(
+      "untrained evaluation %.4g, RPPO1 best evaluation %.4g (episode %d), test %.4g; "
+      "CPPO test %.4g\n",
+      rppo->untrainedEvaluation(), rppo->bestEvaluation(), rppo->bestEpisode(), rppo_test,
+      cppo_test);
   // The untrained policy holds w_in; training cuts the cost at least a hundredfold.
   EXPECT_GT(rppo->bestEvaluation(), rppo->untrainedEvaluation() / 100.0);
   EXPECT_GT(rppo_test, cppo_test);

@@ -146,7 +146,9 @@ TEST(TrainRun, KilledRunResumesToTheSameResultFiles) {
   EXPECT_EQ(readFile(straight.curve()), readFile(killed.curve()));
   EXPECT_EQ(readFile(straight.bestWeights()), readFile(killed.bestWeights()));
   EXPECT_EQ(readFile(straight.lastWeights()), readFile(killed.lastWeights()));
-  const auto rewards = [](const std::string& json) { return json.substr(json.find("\"test_mean\"")); };
+  const auto rewards = [](const std::string& json) {
+    return json.substr(json.find("\"test_mean\""));
+  };
   EXPECT_EQ(rewards(readFile(straight.test())), rewards(readFile(killed.test())));
 }
 
