@@ -31,8 +31,10 @@ foreach(source ${PPO_TRACKING_TOOL_SOURCES})
   list(APPEND PPO_TRACKING_TOOLS ${tool})
 endforeach()
 
-# Benchmarks: one source file each in bench/, built but never run as tests.
+# Benchmarks: one source file each in bench/, built but never run as tests
+# (bench/ros_*.cpp need ROS: cmake/ros.cmake builds them).
 file(GLOB PPO_TRACKING_BENCH_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bench/*.cpp)
+list(FILTER PPO_TRACKING_BENCH_SOURCES EXCLUDE REGEX "/ros_[^/]*\\.cpp$")
 foreach(source ${PPO_TRACKING_BENCH_SOURCES})
   get_filename_component(bench ${source} NAME_WE)
   add_executable(bench_${bench} ${source})

@@ -1,9 +1,10 @@
 # The catkin package: the core above plus the ROS nodes, messages and tests.
 find_package(catkin REQUIRED COMPONENTS roscpp roslib std_msgs rosgraph_msgs message_generation)
 
-add_message_files(DIRECTORY msg FILES ShaftSpeeds.msg ReferenceHorizon.msg ClutchTorque.msg)
+add_message_files(DIRECTORY msg FILES ShaftSpeeds.msg ReferenceHorizon.msg ClutchTorque.msg
+                  Transition.msg PolicyUpdate.msg)
 add_service_files(DIRECTORY srv FILES ResetEpisode.srv SetPiGains.srv GetStatistics.srv
-                  LoadPolicy.srv)
+                  LoadPolicy.srv SetPolicy.srv GetLatency.srv)
 generate_messages(DEPENDENCIES std_msgs)
 
 catkin_package(
@@ -36,6 +37,17 @@ foreach(main ${PPO_TRACKING_NODE_MAINS})
   target_link_libraries(ppo_tracking_${node} ppo_tracking_ros)
   ppo_tracking_target_options(ppo_tracking_${node})
   list(APPEND PPO_TRACKING_NODES ppo_tracking_${node})
+endforeach()
+
+# Benchmarks of the graph: one bench/ros_<name>.cpp each, a node called
+# ros_<name> (started by bench/ros_*.launch); built, never run as tests.
+file(GLOB PPO_TRACKING_ROS_BENCH_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bench/ros_*.cpp)
+foreach(source ${PPO_TRACKING_ROS_BENCH_SOURCES})
+  get_filename_component(bench ${source} NAME_WE)
+  add_executable(bench_${bench} ${source})
+  set_target_properties(bench_${bench} PROPERTIES OUTPUT_NAME ${bench})
+  target_link_libraries(bench_${bench} ppo_tracking_ros)
+  ppo_tracking_target_options(bench_${bench})
 endforeach()
 
 if(CATKIN_ENABLE_TESTING)

@@ -19,6 +19,7 @@ experiments=(smooth discontinuities offsets)
 bin="$root/build/.ws/devel/lib/ppo_tracking"
 cd "$root"
 
+RESULTS="$results" "$root/scripts/restore_results.sh"
 for e in "${experiments[@]}"; do
   [ -f "$results/$e/pi_gains.yaml" ] ||
     "$bin/fit_pi_gains" --experiment "$e" --quiet --output "$results/$e/pi_gains.yaml"
@@ -30,21 +31,13 @@ episodes=()
   --results "$results" "${episodes[@]}"
 [ "$shard" = "1/1" ] || { echo "shard $shard done; merge results/ and run once more without SHARD"; exit 0; }
 
-# Best actors of every finished run, as LABEL=FILE lists.
+# Run 0's best actor of every row of an experiment, as LABEL=FILE (these are
+# the ones archived with the results, so the studies below can be redone
+# from the repository alone).
 policies() {  # experiment [label suffix]
   local list=()
-  for f in "$results/$1"/*/run_*/best.weights; do
-    [ -f "$f" ] || continue
-    local argument; argument=$(basename "$(dirname "$(dirname "$f")")")
-    list+=("$argument$2=$f")
-  done
-  (IFS=,; echo "${list[*]}")
-}
-# One best actor per row (run 0) for the tracking figures.
-first_runs() {
-  local list=()
   for f in "$results/$1"/*/run_00/best.weights; do
-    [ -f "$f" ] && list+=("$(basename "$(dirname "$(dirname "$f")")")=$f")
+    [ -f "$f" ] && list+=("$(basename "$(dirname "$(dirname "$f")")")$2=$f")
   done
   (IFS=,; echo "${list[*]}")
 }
@@ -54,7 +47,7 @@ for e in "${experiments[@]}"; do
   "$bin/evaluate" --experiment "$e" --pi-gains "$results/$e/pi_gains.yaml" \
     --oracle-horizons "$horizons" --output "$results/$e/evaluation.json" >/dev/null
   "$bin/trace" --experiment "$e" --reference 0 --pi-gains "$results/$e/pi_gains.yaml" \
-    --policies "$(first_runs "$e")" --output "$results/$e/trace.csv" >/dev/null
+    --policies "$(policies "$e")" --output "$results/$e/trace.csv" >/dev/null
 done
 
 # Generalisation: policies trained on each class, scored on every class and
@@ -78,4 +71,5 @@ for e in "${experiments[@]}"; do
     --robustness "$root/config/robustness.yaml" --output "$results/robustness/$e.json" >/dev/null
 done
 
+RESULTS="$results" "$root/scripts/archive_results.sh"
 /usr/bin/python3 "$root/scripts/summarize_results.py" --results "$results" --output "$root/docs/results"

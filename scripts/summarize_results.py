@@ -209,6 +209,57 @@ def plot_rewards(experiment, rows, out_dir):
     return out
 
 
+def read_rows(path):
+    with open(path) as f:
+        return json.load(f)["rows"]
+
+
+def matrix(title, cells, row_names, column_names):
+    lines = [f"### {title}", "", "| | " + " | ".join(column_names) + " |",
+             "|---|" + "---:|" * len(column_names)]
+    for row in row_names:
+        values = []
+        for column in column_names:
+            cell = cells.get((row, column))
+            values.append(f"{cell[0]:.4g} ({cell[1]:.3g})" if cell else "")
+        lines.append(f"| {row} | " + " | ".join(values) + " |")
+    return "\n".join(lines) + "\n"
+
+
+def generalisation_table(results):
+    files = sorted(glob.glob(os.path.join(results, "generalisation", "*.json")))
+    if not files:
+        return None
+    cells, rows, columns = {}, [], []
+    for path in files:
+        tested = os.path.splitext(os.path.basename(path))[0]
+        columns.append(tested)
+        for row in read_rows(path):
+            if row["controller"] not in rows:
+                rows.append(row["controller"])
+            cells[(row["controller"], tested)] = (row["mean"], row["std"])
+    return matrix("Generalisation: mean (std) episodic reward of controllers trained on one "
+                  "class (label@class) on the test references of every class", cells, rows, columns)
+
+
+def robustness_tables(results):
+    sections = []
+    for path in sorted(glob.glob(os.path.join(results, "robustness", "*.json"))):
+        experiment = os.path.splitext(os.path.basename(path))[0]
+        cells, rows, columns = {}, [], []
+        for row in read_rows(path):
+            controller, scenario = row["controller"].split(" @ ", 1)
+            if controller not in rows:
+                rows.append(controller)
+            if scenario not in columns:
+                columns.append(scenario)
+            cells[(controller, scenario)] = (row["mean"], row["std"])
+        sections.append(matrix(f"Robustness on {experiment}: mean (std) episodic reward, "
+                               "controllers designed/trained on the nominal plant",
+                               cells, rows, columns))
+    return sections
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--results", default="results")
@@ -235,6 +286,10 @@ def main():
     if not sections:
         print(f"summarize_results: no results under {args.results}/", file=sys.stderr)
         return 1
+    generalisation = generalisation_table(args.results)
+    if generalisation:
+        sections.append(generalisation)
+    sections += robustness_tables(args.results)
     write_atomically(os.path.join(args.output, "tables.md"), "\n".join(sections))
     write_atomically(os.path.join(args.output, "tables.json"), json.dumps(summary, indent=1) + "\n")
     print("\n".join(sections))

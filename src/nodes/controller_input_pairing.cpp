@@ -44,7 +44,6 @@ bool ControllerInputPairing::accept(PendingMap<Message>& pending, const Message&
 
 void ControllerInputPairing::addSpeeds(const ShaftSpeeds& speeds, ros::WallTime now) {
   statistics_.received();
-  if (speeds.episode_end) return;  // the last state of an episode needs no torque
   if (accept(speeds_, speeds, "ShaftSpeeds", now)) handOnIfPaired({speeds.episode, speeds.step});
 }
 

@@ -3,15 +3,25 @@
 #include <ros/console.h>
 #include <ros/transport_hints.h>
 
-#include "ppo_tracking/ClutchTorque.h"
+#include <chrono>
+
 #include "ppo_tracking/ros/peer_connections.hpp"
 
 namespace ppo_tracking::nodes {
 
+DriveTrainState<double> stateOf(const ShaftSpeeds& speeds) {
+  return {speeds.w_in, speeds.w_out, speeds.lagged_torque};
+}
+
+Horizon horizonOf(const ReferenceHorizon& horizon) {
+  return {horizon.values.data(), static_cast<int>(horizon.values.size())};
+}
+
 ControllerLoop::ControllerLoop(ros::NodeHandle& handle, ros::NodeHandle& private_handle,
                                const ParameterReader& parameters, int horizon,
-                               ControllerForEpisode controller_for_episode)
+                               ControllerForEpisode controller_for_episode, StepHooks hooks)
     : statistics_(private_handle),
+      latency_(private_handle),
       input_timeout_(parameters.seconds("input_timeout", 1.0)),
       peer_timeout_(parameters.seconds("peer_timeout", 30.0)),
       expected_subscribers_(parameters.integer("expected_subscribers", 1, 100, 1)),
@@ -20,6 +30,7 @@ ControllerLoop::ControllerLoop(ros::NodeHandle& handle, ros::NodeHandle& private
                  act(speeds, reference);
                }),
       controller_for_episode_(std::move(controller_for_episode)),
+      hooks_(std::move(hooks)),
       torque_(handle.advertise<ClutchTorque>("clutch_torque", 100)) {
   const ros::TransportHints lock_step = ros::TransportHints().tcpNoDelay();
   speeds_ = handle.subscribe<ShaftSpeeds>(
@@ -40,23 +51,37 @@ ControllerLoop::ControllerLoop(ros::NodeHandle& handle, ros::NodeHandle& private
 }
 
 void ControllerLoop::act(const ShaftSpeeds& speeds, const ReferenceHorizon& reference) {
+  if (speeds.episode_end) {
+    if (hooks_.final_state) hooks_.final_state(speeds, reference);
+    return;
+  }
   if (controller_ == nullptr || speeds.episode != episode_) {
-    controller_ = &controller_for_episode_();
+    controller_ = controller_for_episode_();
+    if (controller_ == nullptr) {
+      statistics_.reject("no controller",
+                         "ShaftSpeeds (episode " + std::to_string(speeds.episode) + ", step " +
+                             std::to_string(speeds.step) + ")",
+                         "the node has nothing to act with yet");
+      return;
+    }
     controller_->reset();
     episode_ = speeds.episode;
   }
-  const DriveTrainState<double> state{speeds.w_in, speeds.w_out, speeds.lagged_torque};
-  const Horizon horizon{reference.values.data(), static_cast<int>(reference.values.size())};
+  const auto start = std::chrono::steady_clock::now();
+  const double action = controller_->capacityTorque(stateOf(speeds), horizonOf(reference));
+  latency_.record(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+
   ClutchTorque torque;
   torque.header = speeds.header;
   torque.episode = speeds.episode;
   torque.step = speeds.step;
-  torque.capacity_torque = controller_->capacityTorque(state, horizon);
+  torque.capacity_torque = action > 0.0 ? action : 0.0;  // as DriveTrain::clutchTorque clamps
   torque.exploring = false;
-  torque.sampled_action = torque.capacity_torque;
+  torque.sampled_action = action;
   torque.log_probability = 0.0;
   torque.policy_version = 0;
   torque.controller = controller_->name();
+  if (hooks_.acted) hooks_.acted(speeds, reference, torque);
   if (!waitForSubscribers(torque_, expected_subscribers_, peer_timeout_))
     ROS_WARN("publishing ClutchTorque although %s",
              describeSubscribers(torque_, expected_subscribers_).c_str());

@@ -4,13 +4,22 @@
 #include <ros/transport_hints.h>
 
 #include <algorithm>
+#include <numeric>
 
 #include "ppo_tracking/ResetEpisode.h"
 
 namespace ppo_tracking::nodes {
 
-EpisodeClient::EpisodeClient(const ros::NodeHandle& handle, ros::WallDuration episode_timeout)
-    : handle_(handle), episode_timeout_(episode_timeout), spinner_(1, &queue_) {
+double episodicReward(const PlayedEpisode& episode) {
+  return std::accumulate(episode.rewards.begin(), episode.rewards.end(), 0.0);
+}
+
+EpisodeClient::EpisodeClient(const ros::NodeHandle& handle, ros::WallDuration episode_timeout,
+                             bool collect_transitions)
+    : handle_(handle),
+      episode_timeout_(episode_timeout),
+      collect_transitions_(collect_transitions),
+      spinner_(1, &queue_) {
   handle_.setCallbackQueue(&queue_);
   reference_reset_ = handle_.serviceClient<ResetEpisode>("reference/reset_episode");
   plant_reset_ = handle_.serviceClient<ResetEpisode>("plant/reset_episode");
@@ -18,6 +27,9 @@ EpisodeClient::EpisodeClient(const ros::NodeHandle& handle, ros::WallDuration ep
                               ros::TransportHints().tcpNoDelay());
   torque_ = handle_.subscribe("clutch_torque", 1000, &EpisodeClient::onTorque, this,
                               ros::TransportHints().tcpNoDelay());
+  if (collect_transitions_)
+    transition_ = handle_.subscribe("transitions", 1000, &EpisodeClient::onTransition, this,
+                                    ros::TransportHints().tcpNoDelay());
   spinner_.start();
 }
 
@@ -48,6 +60,7 @@ PlayedEpisode EpisodeClient::play(const EpisodeSpec& spec) {
     rewards_.clear();
     received_.clear();
     controller_.clear();
+    transitions_.clear();
     ended_ = false;
   }
   reset(reference_reset_, spec);
@@ -55,16 +68,25 @@ PlayedEpisode EpisodeClient::play(const EpisodeSpec& spec) {
 
   std::unique_lock<std::mutex> lock(mutex_);
   const auto timeout = std::chrono::duration<double>(episode_timeout_.toSec());
-  if (!episode_ended_.wait_for(lock, timeout, [this] { return ended_; }))
+  if (!episode_ended_.wait_for(lock, timeout, [this] { return complete(); }))
     throw EpisodeError("episode " + std::to_string(spec.episode) + " did not end within " +
                        std::to_string(episode_timeout_.toSec()) + " s (" +
                        std::to_string(std::count(received_.begin(), received_.end(), true)) +
-                       " steps received)");
+                       " steps, " + std::to_string(transitions_.size()) +
+                       " transitions received)");
   const auto missing = std::find(received_.begin(), received_.end(), false);
   if (missing != received_.end())
     throw EpisodeError("episode " + std::to_string(spec.episode) + ": no ShaftSpeeds of step " +
                        std::to_string(missing - received_.begin() + 1));
-  return {rewards_, controller_};
+  PlayedEpisode played{rewards_, controller_, {}};
+  for (auto& [step, transition] : transitions_) played.transitions.push_back(std::move(transition));
+  return played;
+}
+
+bool EpisodeClient::complete() const {
+  if (!ended_ || !collect_transitions_) return ended_;
+  const std::size_t steps = rewards_.size();
+  return transitions_.size() == steps && (steps == 0 || transitions_.rbegin()->first == steps - 1);
 }
 
 void EpisodeClient::onSpeeds(const ShaftSpeeds::ConstPtr& speeds) {
@@ -82,6 +104,13 @@ void EpisodeClient::onSpeeds(const ShaftSpeeds::ConstPtr& speeds) {
     ended_ = true;
     episode_ended_.notify_one();
   }
+}
+
+void EpisodeClient::onTransition(const Transition::ConstPtr& transition) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (transition->episode != episode_) return;
+  transitions_[transition->step] = *transition;
+  episode_ended_.notify_one();
 }
 
 void EpisodeClient::onTorque(const ClutchTorque::ConstPtr& torque) {

@@ -28,8 +28,7 @@ int EvaluatorNode::run() {
     for (std::uint32_t m = 0; m < episodes_ && ros::ok(); ++m) {
       const EpisodeSpec spec{experiment_, reference_set_, first_reference_ + m, first_episode_ + m};
       const PlayedEpisode played = client_.play(spec);
-      double episodic_reward = 0.0;  // summed in step order, as the headless runner does
-      for (const double reward : played.rewards) episodic_reward += reward;
+      const double episodic_reward = episodicReward(played);
       row.label = played.controller;
       row.rewards.push_back(episodic_reward);
       ROS_INFO("episode %u (%s reference %u, %s): episodic reward %.9g", spec.episode,

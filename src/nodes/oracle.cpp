@@ -21,6 +21,6 @@ OracleNode::OracleNode(ros::NodeHandle& handle, ros::NodeHandle& private_handle,
                        const ParameterReader& parameters)
     : oracle_(makeOracle(parameters)),
       loop_(handle, private_handle, parameters, oracle_.horizon(),
-            [this]() -> Controller& { return oracle_; }) {}
+            [this]() -> Controller* { return &oracle_; }) {}
 
 }  // namespace ppo_tracking::nodes

@@ -45,7 +45,7 @@ PiControllerNode::PiControllerNode(ros::NodeHandle& handle, ros::NodeHandle& pri
                                    const ParameterReader& parameters, const Experiment& experiment)
     : plant_(experiment.plant().drive_train),
       loop_(handle, private_handle, parameters, /*horizon=*/0,
-            [this]() -> Controller& { return controllerForEpisode(); }),
+            [this]() -> Controller* { return &controllerForEpisode(); }),
       gains_(loadOrFitGains(parameters, experiment)),
       set_gains_(
           private_handle.advertiseService("set_pi_gains", &PiControllerNode::setGains, this)) {

@@ -54,7 +54,6 @@ void ReferenceNode::onSpeeds(const ShaftSpeeds::ConstPtr& speeds) {
     return;
   }
   last_step_ = speeds->step;
-  if (speeds->episode_end) return;  // no controller acts on the last state
 
   ReferenceHorizon horizon;
   horizon.header = speeds->header;

@@ -91,6 +91,7 @@ int main(int argc, char** argv) {
                 jobs.size(), options.config.training.episodes,
                 options.config.training.epochs_per_episode, options.jobs,
                 options.results_dir.c_str());
+    std::fflush(stdout);
     runSweep(jobs, options, printProgress);
     std::printf("train: done\n");
     return 0;

@@ -62,5 +62,11 @@ void writeWeightsFile(const std::string& path, const PolicyWeights& weights);
 PolicyWeights readWeightsFile(const std::string& path,
                               const std::optional<WeightsExpectation>& expected = std::nullopt);
 
+// The same bytes in memory, for weights sent over the wire (the ROS trainer
+// to the policy node): encodeWeights gives a file's content, decodeWeights
+// reads it as readWeightsFile does, naming `source` in its errors.
+std::string encodeWeights(const PolicyWeights& weights);
+PolicyWeights decodeWeights(const std::string& content, const std::string& source,
+                            const std::optional<WeightsExpectation>& expected = std::nullopt);
 
 }  // namespace ppo_tracking

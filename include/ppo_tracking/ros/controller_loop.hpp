@@ -8,39 +8,61 @@
 #include <cstdint>
 #include <functional>
 
+#include "ppo_tracking/ClutchTorque.h"
 #include "ppo_tracking/controller.hpp"
 #include "ppo_tracking/ros/controller_input_pairing.hpp"
 #include "ppo_tracking/ros/input_statistics.hpp"
+#include "ppo_tracking/ros/latency_recorder.hpp"
 #include "ppo_tracking/ros/parameter_reader.hpp"
 
 namespace ppo_tracking::nodes {
 
+// The plant state and the horizon a controller sees, as the core types.
+DriveTrainState<double> stateOf(const ShaftSpeeds& speeds);
+Horizon horizonOf(const ReferenceHorizon& horizon);
+
 // What every controller node shares: subscribes to shaft_speeds and
-// reference_horizon, pairs them by step, asks the core controller for T_cap
-// and publishes the ClutchTorque of that step. On the first step of a new
-// episode it takes the controller `controller_for_episode` returns and
-// resets it. Reads ~input_timeout, ~peer_timeout and ~expected_subscribers
-// (of clutch_torque: the plant, and the episode driver when there is one).
+// reference_horizon, pairs them by step, asks the core controller for its
+// action u and publishes the ClutchTorque of that step with T_cap =
+// max(0, u), as the headless environment applies it. On the first step of a
+// new episode it takes the controller `controller_for_episode` returns and
+// resets it; when that is none (a policy node without weights) the step is
+// rejected ("no controller") and the next one asks again. Measures each
+// controller call (~get_latency). Reads ~input_timeout, ~peer_timeout and
+// ~expected_subscribers (of clutch_torque: the plant, and the episode
+// driver when there is one).
 class ControllerLoop {
  public:
-  using ControllerForEpisode = std::function<Controller&()>;
+  using ControllerForEpisode = std::function<Controller*()>;
+
+  // What a learning controller (the PPO policy node) adds to each step:
+  // `acted` amends the torque of step k before it is published (the sample,
+  // its log-probability, the policy version); `final_state` gets the
+  // episode's final state, which no torque answers.
+  struct StepHooks {
+    std::function<void(const ShaftSpeeds&, const ReferenceHorizon&, ClutchTorque&)> acted;
+    std::function<void(const ShaftSpeeds&, const ReferenceHorizon&)> final_state;
+  };
 
   // `horizon` is the controller's N; horizons must hold N + 1 values.
   ControllerLoop(ros::NodeHandle& handle, ros::NodeHandle& private_handle,
                  const ParameterReader& parameters, int horizon,
-                 ControllerForEpisode controller_for_episode);
+                 ControllerForEpisode controller_for_episode, StepHooks hooks = {});
 
   InputStatistics& statistics() { return statistics_; }
+  ros::WallDuration peerTimeout() const { return peer_timeout_; }
 
  private:
   void act(const ShaftSpeeds& speeds, const ReferenceHorizon& horizon);
 
   InputStatistics statistics_;
+  LatencyRecorder latency_;
   ros::WallDuration input_timeout_;
   ros::WallDuration peer_timeout_;
   std::uint32_t expected_subscribers_;
   ControllerInputPairing pairing_;
   ControllerForEpisode controller_for_episode_;
+  StepHooks hooks_;
   Controller* controller_ = nullptr;
   std::uint32_t episode_ = 0;
   ros::Publisher torque_;

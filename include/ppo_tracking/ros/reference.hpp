@@ -17,7 +17,9 @@ namespace ppo_tracking::nodes {
 
 // Publishes the ReferenceHorizon r_k .. r_k+N of every plant step, answering
 // each ShaftSpeeds of the current episode with the same (episode, step), from
-// the reference the last ResetEpisode selected.
+// the reference the last ResetEpisode selected. The final state gets its
+// horizon too: no torque answers it, but a learning controller's last
+// transition ends in it.
 class ReferenceNode {
  public:
   ReferenceNode(ros::NodeHandle& handle, ros::NodeHandle& private_handle);

@@ -51,8 +51,21 @@ struct SweepProgress {
 void runSweep(const std::vector<TrainingJob>& jobs, const SweepOptions& options,
               const std::function<void(const SweepProgress&)>& report);
 
-// Trains or resumes one run to its end (used by runSweep and by tests).
+// Where a run's episodes are played: headless in the run's own environment
+// (the default), or elsewhere, as the ROS trainer node plays them through
+// the graph.
+struct EpisodePlayer {
+  // One training episode and, when due, its evaluation.
+  std::function<void(class TrainingRun&)> train_episode;
+  // The best actor's episodic rewards on the experiment's test references.
+  std::function<std::vector<double>(const class TrainingRun&)> test_rewards;
+};
+EpisodePlayer headlessPlayer();
+
+// Trains or resumes one run to its end and writes its files (used by
+// runSweep, the ROS trainer node and tests).
 void trainRun(const TrainingJob& job, const SweepOptions& options,
-              const std::function<void(int episode, const class TrainingRun&)>& after_episode);
+              const std::function<void(int episode, const class TrainingRun&)>& after_episode,
+              const EpisodePlayer& player = headlessPlayer());
 
 }  // namespace ppo_tracking

@@ -49,21 +49,21 @@ std::string describeArgument(ArgumentKind kind, int horizon, int dimension) {
   return argumentName(kind, horizon) + " (dimension " + std::to_string(dimension) + ")";
 }
 
-void checkExpectation(const std::string& path, const PolicyWeights& weights,
+void checkExpectation(const std::string& source, const PolicyWeights& weights,
                       const WeightsExpectation& expected) {
   const int dimension = weights.actor.shape().inputs();
   if (weights.argument_kind != expected.argument_kind || weights.horizon != expected.horizon ||
       dimension != expected.dimension)
     throw WeightsFileError(
         Reason::Mismatch,
-        "weights file " + path + " holds " +
+        source + " holds " +
             describeArgument(weights.argument_kind, weights.horizon, dimension) + ", expected " +
             describeArgument(expected.argument_kind, expected.horizon, expected.dimension));
   const auto checkShape = [&](const char* which, const MlpShape& held,
                               const std::optional<MlpShape>& wanted) {
     if (wanted && held != *wanted)
-      throw WeightsFileError(Reason::Mismatch, "weights file " + path + " holds a " + which +
-                                                   " of shape " + held.describe() + ", expected " +
+      throw WeightsFileError(Reason::Mismatch, source + " holds a " + which + " of shape " +
+                                                   held.describe() + ", expected " +
                                                    wanted->describe());
   };
   checkShape("actor", weights.actor.shape(), expected.actor_shape);
@@ -86,8 +86,8 @@ Reason reasonOf(BinaryFormatError::Reason reason) {
   return Reason::Malformed;
 }
 
-PolicyWeights parseWeights(const std::string& path, const std::string& content) {
-  BinaryReader in(content, kMagic, kWeightsFileVersion, "weights file " + path);
+PolicyWeights parseWeights(const std::string& content, const std::string& source) {
+  BinaryReader in(content, kMagic, kWeightsFileVersion, source);
   const std::int32_t kind = in.get<std::int32_t>();
   if (kind < static_cast<std::int32_t>(ArgumentKind::Current) ||
       kind > static_cast<std::int32_t>(ArgumentKind::Residual))
@@ -113,7 +113,7 @@ PolicyWeights parseWeights(const std::string& path, const std::string& content) 
 
 }  // namespace
 
-void writeWeightsFile(const std::string& path, const PolicyWeights& weights) {
+std::string encodeWeights(const PolicyWeights& weights) {
   if (weights.actor.shape().inputs() != weights.critic.shape().inputs())
     throw std::invalid_argument("actor and critic read arguments of different dimensions");
   BinaryWriter out;
@@ -124,7 +124,22 @@ void writeWeightsFile(const std::string& path, const PolicyWeights& weights) {
   putNetwork(out, weights.actor);
   out.put<float>(weights.log_std);
   putNetwork(out, weights.critic);
-  writeFileAtomically(path, out.frame(kMagic, kWeightsFileVersion));
+  return out.frame(kMagic, kWeightsFileVersion);
+}
+
+PolicyWeights decodeWeights(const std::string& content, const std::string& source,
+                            const std::optional<WeightsExpectation>& expected) {
+  try {
+    PolicyWeights weights = parseWeights(content, source);
+    if (expected) checkExpectation(source, weights, *expected);
+    return weights;
+  } catch (const BinaryFormatError& error) {
+    throw WeightsFileError(reasonOf(error.reason()), error.what());
+  }
+}
+
+void writeWeightsFile(const std::string& path, const PolicyWeights& weights) {
+  writeFileAtomically(path, encodeWeights(weights));
 }
 
 PolicyWeights readWeightsFile(const std::string& path,
@@ -135,13 +150,7 @@ PolicyWeights readWeightsFile(const std::string& path,
   } catch (const std::exception& error) {
     throw WeightsFileError(Reason::Unreadable, "weights file " + path + ": " + error.what());
   }
-  try {
-    PolicyWeights weights = parseWeights(path, content);
-    if (expected) checkExpectation(path, weights, *expected);
-    return weights;
-  } catch (const BinaryFormatError& error) {
-    throw WeightsFileError(reasonOf(error.reason()), error.what());
-  }
+  return decodeWeights(content, "weights file " + path, expected);
 }
 
 }  // namespace ppo_tracking

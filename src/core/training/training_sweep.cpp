@@ -36,8 +36,14 @@ std::vector<TrainingJob> selectShard(const std::vector<TrainingJob>& jobs, int s
   return selected;
 }
 
+EpisodePlayer headlessPlayer() {
+  return {[](TrainingRun& run) { run.trainEpisode(); },
+          [](const TrainingRun& run) { return run.testRewards(); }};
+}
+
 void trainRun(const TrainingJob& job, const SweepOptions& options,
-              const std::function<void(int, const TrainingRun&)>& after_episode) {
+              const std::function<void(int, const TrainingRun&)>& after_episode,
+              const EpisodePlayer& player) {
   const Experiment experiment = Experiment::load(options.config_dir, job.experiment);
   const ArgumentLayout layout =
       ArgumentLayout::parse(job.argument, experiment.plant().operating_point);
@@ -53,7 +59,7 @@ void trainRun(const TrainingJob& job, const SweepOptions& options,
                                                      options.config));
   const TrainingProtocol& protocol = options.config.training;
   while (!run.trainingDone()) {
-    run.trainEpisode();
+    player.train_episode(run);
     const int episode = run.episodesDone();
     if (episode % protocol.checkpoint_period == 0 && !run.trainingDone()) {
       run.saveCheckpoint(files.checkpoint());
@@ -74,7 +80,7 @@ void trainRun(const TrainingJob& job, const SweepOptions& options,
   summary.untrained_evaluation = run.untrainedEvaluation();
   summary.best_episode = run.bestEpisode();
   summary.best_evaluation = run.bestEvaluation();
-  summary.test_rewards = run.testRewards();
+  summary.test_rewards = player.test_rewards(run);
   summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   writeRunSummary(files.test(), summary);
   std::filesystem::remove(files.checkpoint());

@@ -1,0 +1,32 @@
+#pragma once
+
+#include <ros/node_handle.h>
+#include <ros/service_server.h>
+
+#include <cstddef>
+#include <vector>
+
+#include "ppo_tracking/GetLatency.h"
+
+namespace ppo_tracking::nodes {
+
+// How long a controller node took to compute each torque, over its latest
+// kCapacity steps, served as ~get_latency (count, median, p99, max, mean).
+class LatencyRecorder {
+ public:
+  explicit LatencyRecorder(ros::NodeHandle& private_handle);
+  LatencyRecorder(const LatencyRecorder&) = delete;
+  LatencyRecorder& operator=(const LatencyRecorder&) = delete;
+
+  void record(double seconds);
+
+ private:
+  bool serve(GetLatency::Request& request, GetLatency::Response& response);
+
+  static constexpr std::size_t kCapacity = 100000;
+  std::vector<double> samples_;  // a ring once full: next_ is the oldest
+  std::size_t next_ = 0;
+  ros::ServiceServer service_;
+};
+
+}  // namespace ppo_tracking::nodes

@@ -1,0 +1,43 @@
+#include "ppo_tracking/ros/latency_recorder.hpp"
+
+#include <algorithm>
+#include <numeric>
+
+namespace ppo_tracking::nodes {
+
+LatencyRecorder::LatencyRecorder(ros::NodeHandle& private_handle)
+    : service_(private_handle.advertiseService("get_latency", &LatencyRecorder::serve, this)) {
+  samples_.reserve(kCapacity);
+}
+
+void LatencyRecorder::record(double seconds) {
+  if (samples_.size() < kCapacity) {
+    samples_.push_back(seconds);
+    return;
+  }
+  samples_[next_] = seconds;
+  next_ = (next_ + 1) % kCapacity;
+}
+
+bool LatencyRecorder::serve(GetLatency::Request& request, GetLatency::Response& response) {
+  response.count = samples_.size();
+  if (!samples_.empty()) {
+    std::vector<double> sorted = samples_;
+    std::sort(sorted.begin(), sorted.end());
+    const auto quantile = [&sorted](double q) {
+      return sorted[static_cast<std::size_t>(q * static_cast<double>(sorted.size() - 1) + 0.5)];
+    };
+    response.median = quantile(0.5);
+    response.p99 = quantile(0.99);
+    response.max = sorted.back();
+    response.mean = std::accumulate(sorted.begin(), sorted.end(), 0.0) /
+                    static_cast<double>(sorted.size());
+  }
+  if (request.clear) {
+    samples_.clear();
+    next_ = 0;
+  }
+  return true;
+}
+
+}  // namespace ppo_tracking::nodes

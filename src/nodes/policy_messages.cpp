@@ -1,0 +1,30 @@
+#include "ppo_tracking/ros/policy_messages.hpp"
+
+#include <algorithm>
+
+namespace ppo_tracking::nodes {
+
+StreamWords streamWords(const Random::State& state) {
+  StreamWords words;
+  std::copy(state.begin(), state.end(), words.begin());
+  return words;
+}
+
+Random::State streamState(const StreamWords& words) {
+  Random::State state;
+  std::copy(words.begin(), words.end(), state.begin());
+  return state;
+}
+
+PolicyUpdate makePolicyUpdate(const PolicyWeights& weights, bool exploring,
+                              const Random::State& stream, std::uint32_t version) {
+  const std::string bytes = encodeWeights(weights);
+  PolicyUpdate update;
+  update.weights.assign(bytes.begin(), bytes.end());
+  update.exploring = exploring;
+  update.exploration_state = streamWords(stream);
+  update.version = version;
+  return update;
+}
+
+}  // namespace ppo_tracking::nodes

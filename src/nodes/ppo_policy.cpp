@@ -1,0 +1,124 @@
+#include "ppo_tracking/ros/ppo_policy.hpp"
+
+#include <ros/console.h>
+
+#include <stdexcept>
+
+#include "ppo_tracking/ros/policy_messages.hpp"
+
+namespace ppo_tracking::nodes {
+
+namespace {
+
+ArgumentLayout layoutParameter(const ParameterReader& parameters) {
+  try {
+    return ArgumentLayout::parse(parameters.text("argument"));
+  } catch (const std::invalid_argument& e) {
+    parameters.fail("argument", e.what());
+  }
+}
+
+WeightsExpectation expectationOf(const ArgumentLayout& layout) {
+  return {layout.kind(), layout.horizon(), layout.dimension(), std::nullopt, std::nullopt};
+}
+
+}  // namespace
+
+PpoPolicyNode::PpoPolicyNode(ros::NodeHandle& handle, ros::NodeHandle& private_handle)
+    : PpoPolicyNode(handle, private_handle, ParameterReader(private_handle)) {}
+
+PpoPolicyNode::PpoPolicyNode(ros::NodeHandle& handle, ros::NodeHandle& private_handle,
+                             const ParameterReader& parameters)
+    : layout_(layoutParameter(parameters)),
+      loop_(handle, private_handle, parameters, layout_.horizon(),
+            [this] { return controllerForEpisode(); },
+            {[this](const ShaftSpeeds& speeds, const ReferenceHorizon& horizon,
+                    ClutchTorque& torque) { acted(speeds, horizon, torque); },
+             [this](const ShaftSpeeds& speeds, const ReferenceHorizon& horizon) {
+               transitions_.finalState(speeds, horizon);
+             }}),
+      transitions_(handle, parameters.integer("transition_subscribers", 0, 100, 0),
+                   loop_.peerTimeout()),
+      load_policy_(
+          private_handle.advertiseService("load_policy", &PpoPolicyNode::loadPolicy, this)),
+      set_policy_(private_handle.advertiseService("set_policy", &PpoPolicyNode::setPolicy, this)) {
+  const std::string path = parameters.text("weights_file", "");
+  if (path.empty()) {
+    ROS_INFO("%s policy without weights: waiting for load_policy or set_policy",
+             layout_.name().c_str());
+    return;
+  }
+  try {
+    next_.emplace(Policy{makePolicyController(readWeightsFile(path, expectationOf(layout_))),
+                         false, Random(0), 0});
+  } catch (const WeightsFileError& e) {
+    parameters.fail("weights_file", e.what());
+  }
+  ROS_INFO("%s policy of %s, acting with its mean", layout_.name().c_str(), path.c_str());
+}
+
+Controller* PpoPolicyNode::controllerForEpisode() {
+  if (next_) {
+    current_.emplace(std::move(*next_));
+    next_.reset();
+  }
+  if (!current_) return nullptr;
+  current_->controller.explore(current_->exploring ? &current_->stream : nullptr);
+  return &current_->controller;
+}
+
+void PpoPolicyNode::acted(const ShaftSpeeds& speeds, const ReferenceHorizon& horizon,
+                          ClutchTorque& torque) {
+  const PolicyAction<float>& action = current_->controller.lastAction();
+  torque.exploring = current_->exploring;
+  torque.log_probability = action.log_probability;
+  torque.policy_version = current_->version;
+  transitions_.acted(speeds, horizon, current_->controller.layout(), action, current_->exploring,
+                     current_->version, current_->stream.state());
+}
+
+bool PpoPolicyNode::queue(const std::string& subject,
+                          const std::function<PolicyWeights(const WeightsExpectation&)>& read,
+                          bool exploring, const Random::State& stream, std::uint32_t version,
+                          std::string& message) {
+  InputStatistics& statistics = loop_.statistics();
+  statistics.received();
+  try {
+    next_.emplace(Policy{makePolicyController(read(expectationOf(layout_))), exploring,
+                         Random::fromState(stream), version});
+  } catch (const WeightsFileError& e) {
+    const bool other_layout = e.reason() == WeightsFileError::Reason::Mismatch;
+    statistics.reject(other_layout ? "weights of another layout" : "invalid weights", subject,
+                      e.what());
+    message = e.what();
+    return false;
+  }
+  message = subject + ": " + layout_.name() + (exploring ? " sampling" : " acting with its mean") +
+            " from the next episode on";
+  return true;
+}
+
+bool PpoPolicyNode::loadPolicy(LoadPolicy::Request& request, LoadPolicy::Response& response) {
+  response.ok = queue(
+      "LoadPolicy (" + request.path + ")",
+      [&](const WeightsExpectation& expected) { return readWeightsFile(request.path, expected); },
+      false, Random(0).state(), 0, response.message);
+  if (response.ok) ROS_INFO("%s", response.message.c_str());
+  return true;
+}
+
+bool PpoPolicyNode::setPolicy(SetPolicy::Request& request, SetPolicy::Response& response) {
+  const PolicyUpdate& update = request.update;
+  const std::string version = "version " + std::to_string(update.version);
+  response.ok = queue(
+      "SetPolicy (" + version + ")",
+      [&](const WeightsExpectation& expected) {
+        return decodeWeights(std::string(update.weights.begin(), update.weights.end()),
+                             "policy update (" + version + ")", expected);
+      },
+      update.exploring, streamState(update.exploration_state), update.version, response.message);
+  if (response.ok) ROS_DEBUG("%s", response.message.c_str());
+  return true;
+}
+
+}  // namespace ppo_tracking::nodes

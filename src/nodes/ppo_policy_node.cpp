@@ -1,0 +1,7 @@
+#include "ppo_tracking/ros/node_main.hpp"
+#include "ppo_tracking/ros/ppo_policy.hpp"
+
+int main(int argc, char** argv) {
+  return ppo_tracking::nodes::spinNode<ppo_tracking::nodes::PpoPolicyNode>(argc, argv,
+                                                                           "ppo_policy");
+}

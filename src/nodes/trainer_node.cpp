@@ -1,0 +1,8 @@
+#include "ppo_tracking/ros/node_main.hpp"
+#include "ppo_tracking/ros/trainer.hpp"
+
+int main(int argc, char** argv) {
+  using ppo_tracking::nodes::TrainerNode;
+  return ppo_tracking::nodes::runNode<TrainerNode>(argc, argv, "trainer",
+                                                   [](TrainerNode& node) { return node.run(); });
+}
