@@ -104,15 +104,16 @@ def table(experiment, rows):
     return "\n".join(lines) + "\n"
 
 
-def read_curves(run_dirs):
+def read_curves(run_dirs, column):
+    """Per run, the (episode, value) pairs of one curve.csv column."""
     curves = []
     for run_dir in run_dirs:
         path = os.path.join(run_dir, "curve.csv")
         if not os.path.exists(path):
             continue
         with open(path) as f:
-            reader = csv.DictReader(f)
-            curves.append([float(r["training_reward"]) for r in reader])
+            curves.append([(int(r["episode"]), float(r[column]))
+                           for r in csv.DictReader(f) if r[column]])
     return curves
 
 
@@ -126,33 +127,41 @@ def moving_average(values, window):
     return out
 
 
+def plot_band(axis, curves, window, label):
+    length = min(len(c) for c in curves)
+    episodes = [e for e, _ in curves[0][:length]]
+    smoothed = [moving_average([v for _, v in c[:length]], window) for c in curves]
+    means = [sum(c[i] for c in smoothed) / len(smoothed) for i in range(length)]
+    line, = axis.plot(episodes, means, label=f"{label} ({len(curves)} runs)")
+    axis.fill_between(episodes, [min(c[i] for c in smoothed) for i in range(length)],
+                      [max(c[i] for c in smoothed) for i in range(length)],
+                      color=line.get_color(), alpha=0.2)
+
+
 def plot_training(experiment, experiment_dir, out_dir):
-    figure, axis = plt.subplots(figsize=(7, 4))
+    figure, (training, evaluation) = plt.subplots(1, 2, figsize=(13, 4.5))
     plotted = False
     for argument_dir in sorted(glob.glob(os.path.join(experiment_dir, "*", "")),
                                key=lambda d: argument_rank(os.path.basename(d.rstrip("/")))):
-        curves = read_curves(sorted(glob.glob(os.path.join(argument_dir, "run_*"))))
-        if not curves:
-            continue
-        length = min(len(c) for c in curves)
-        smoothed = [moving_average(c[:length], 20) for c in curves]
-        episodes = list(range(1, length + 1))
-        means = [sum(c[i] for c in smoothed) / len(smoothed) for i in range(length)]
-        lows = [min(c[i] for c in smoothed) for i in range(length)]
-        highs = [max(c[i] for c in smoothed) for i in range(length)]
+        runs = sorted(glob.glob(os.path.join(argument_dir, "run_*")))
         name = os.path.basename(argument_dir.rstrip("/"))
-        line, = axis.plot(episodes, means, label=f"{name} ({len(curves)} runs)")
-        axis.fill_between(episodes, lows, highs, color=line.get_color(), alpha=0.2)
+        train_curves = read_curves(runs, "training_reward")
+        if not train_curves:
+            continue
+        plot_band(training, train_curves, 20, name)
+        plot_band(evaluation, read_curves(runs, "evaluation_reward"), 5, name)
         plotted = True
     if not plotted:
         plt.close(figure)
         return None
-    axis.set_yscale("symlog", linthresh=0.01)
-    axis.set_xlabel("episode")
-    axis.set_ylabel("training episodic reward (20-episode mean)")
-    axis.set_title(f"Training on {experiment} references: mean and range over runs")
-    axis.grid(True, alpha=0.3)
-    axis.legend()
+    training.set_ylabel("training episodic reward (exploring; 20-episode mean)")
+    evaluation.set_ylabel("evaluation episodic reward (mean action; 5-point mean)")
+    for axis in (training, evaluation):
+        axis.set_yscale("symlog", linthresh=1e-4)
+        axis.set_xlabel("episode")
+        axis.grid(True, alpha=0.3)
+        axis.legend()
+    figure.suptitle(f"Training on {experiment} references: mean and range over runs")
     path = os.path.join(out_dir, f"{experiment}_training.png")
     save_figure(figure, path)
     return path
