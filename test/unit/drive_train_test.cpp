@@ -47,10 +47,10 @@ TEST(DriveTrain, InitialStateHasConfiguredSlipForEveryOffset) {
 
 TEST(DriveTrain, ClutchTorqueFollowsSignOfSlip) {
   const DriveTrain<double> plant(kPlant, {});
-  const double theta = kPlant.transmission_ratio;
   EXPECT_EQ(plant.clutchTorque({200.0, 10.0, 0.0}, 30.0), 30.0);   // slip > 0
   EXPECT_EQ(plant.clutchTorque({100.0, 10.0, 0.0}, 30.0), -30.0);  // slip < 0
-  EXPECT_EQ(plant.clutchTorque({10.0 * theta, 10.0, 0.0}, 30.0), 0.0);
+  // Zero slip exactly (a product in the state would meet FMA rounding).
+  EXPECT_EQ(plant.clutchTorque({0.0, 0.0, 0.0}, 30.0), 0.0);
   EXPECT_EQ(plant.clutchTorque({200.0, 10.0, 0.0}, -5.0), 0.0);  // T_cap clamped at 0
 }
 
