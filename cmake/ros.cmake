@@ -59,8 +59,12 @@ if(CATKIN_ENABLE_TESTING)
 
   # launch/experiment.launch resolves, with every node it starts.
   find_package(roslaunch REQUIRED)
-  foreach(controller pi oracle)
+  foreach(controller pi oracle cppo gppo rppo)
     roslaunch_add_file_check(launch/experiment.launch controller:=${controller} record:=true
+                             DEPENDENCIES ${PPO_TRACKING_NODES})
+  endforeach()
+  foreach(controller cppo gppo rppo)
+    roslaunch_add_file_check(launch/experiment.launch controller:=${controller} mode:=train
                              DEPENDENCIES ${PPO_TRACKING_NODES})
   endforeach()
 
@@ -76,7 +80,10 @@ if(CATKIN_ENABLE_TESTING)
       add_rostest(test/ros/${test}.test DEPENDENCIES ${test_node})
     endforeach()
   endfunction()
-  ppo_tracking_rostest(graph_equality_test graph_equality_pi graph_equality_oracle)
+  ppo_tracking_rostest(graph_equality_test graph_equality_pi graph_equality_oracle
+                       graph_equality_policy)
   ppo_tracking_rostest(plant_rejection_test plant_rejection)
   ppo_tracking_rostest(controller_rejection_test controller_rejection)
+  ppo_tracking_rostest(policy_rejection_test policy_rejection)
+  ppo_tracking_rostest(trainer_equality_test trainer_equality)
 endif()

@@ -1,22 +1,37 @@
 <!-- Controller-in-the-loop simulation of one experiment:
        roslaunch ppo_tracking experiment.launch controller:=pi
-     plant + reference + controller_<controller>.launch + mode_<mode>.launch.
-     A new controller (cppo, gppo, rppo) plugs in as launch/controller_<name>.launch,
-     a new mode (train) as launch/mode_<name>.launch. -->
+       roslaunch ppo_tracking experiment.launch controller:=rppo horizon:=1 mode:=train episodes:=20
+       roslaunch ppo_tracking experiment.launch controller:=rppo horizon:=1 weights:=<file>
+     plant + reference + controller_<controller>.launch + mode_<mode>.launch;
+     a new controller plugs in as launch/controller_<name>.launch, a new mode
+     as launch/mode_<name>.launch. -->
 <launch>
   <arg name="experiment" default="smooth" doc="smooth | discontinuities | offsets"/>
-  <arg name="controller" default="pi" doc="pi | oracle"/>
-  <arg name="horizon" default="1" doc="N future reference values of the oracle (PI sees none)"/>
-  <arg name="mode" default="evaluate" doc="evaluate"/>
+  <arg name="controller" default="pi" doc="pi | oracle | cppo | gppo | rppo"/>
+  <arg name="horizon" default="1"
+       doc="N future reference values of the oracle, GPPO-N and RPPO-N (PI and CPPO see none)"/>
+  <arg name="mode" default="evaluate" doc="evaluate | train (cppo, gppo, rppo)"/>
   <arg name="realtime" default="false" doc="plant on a 100 Hz wall timer instead of lock-step"/>
   <arg name="reference_set" default="test" doc="training | evaluation | test"/>
   <arg name="first_reference" default="0" doc="index of the first reference (its seed is the set's)"/>
-  <arg name="episodes" default="100" doc="how many references of the set to play"/>
+  <arg name="episodes" default=""
+       doc="evaluate: references of the set to play (empty: 100); train: training episodes (empty: training.episodes of ppo_config)"/>
+  <arg name="run" default="0" doc="training run r (mode train; its best actor is the default weights)"/>
+  <arg name="ppo_config" default="$(find ppo_tracking)/config/ppo.yaml" doc="PPO hyper-parameters and protocol"/>
   <arg name="record" default="false" doc="rosbag record -a to bag"/>
   <arg name="gains_file" default="$(find ppo_tracking)/results/pi_gains/$(arg experiment).yaml"
        doc="PI gains of fit_pi_gains (controller:=pi)"/>
   <arg name="fit_if_missing" default="true" doc="fit the PI gains when gains_file is missing"/>
-  <arg name="results" default="$(find ppo_tracking)/results/$(arg experiment)"/>
+  <arg name="results_root" default="$(find ppo_tracking)/results"/>
+  <arg name="results" default="$(arg results_root)/$(arg experiment)"/>
+  <!-- The argument layout of the PPO controllers, and the weights they
+       evaluate (in mode train the trainer sends them). -->
+  <arg name="argument"
+       value="$(eval {'cppo': 'CPPO', 'gppo': 'GPPO' + str(arg('horizon')), 'rppo': 'RPPO' + str(arg('horizon'))}.get(arg('controller'), ''))"/>
+  <arg name="weights"
+       default="$(eval arg('results') + '/' + arg('argument') + '/run_%02d/best.weights' % arg('run'))"
+       doc="policy weights of cppo, gppo, rppo in mode evaluate (default: the best actor of training run `run`)"/>
+  <arg name="policy_weights" value="$(eval '' if arg('mode') == 'train' else arg('weights'))"/>
   <arg name="output" default="$(arg results)/ros_$(arg controller).json" doc="results JSON"/>
   <arg name="bag" default="$(arg results)/ros_$(arg controller).bag"/>
 
@@ -27,8 +42,16 @@
        clutch_torque, and the recorder on both. -->
   <arg name="speed_subscribers" value="$(eval 4 if arg('record') else 3)"/>
   <arg name="torque_subscribers" value="$(eval 3 if arg('record') else 2)"/>
+  <!-- The trainer (and the recorder) on the PPO policy's transitions. -->
+  <arg name="transition_subscribers"
+       value="$(eval (1 if arg('mode') == 'train' else 0) + (1 if arg('record') else 0))"/>
 
-  <param name="use_sim_time" value="$(eval not arg('realtime'))"/>
+  <!-- Simulated time in lock-step evaluation (a recorded bag replays the
+       plant's clock). Training needs none, and the /clock message every
+       node receives each step costs about a quarter of a lock-step round
+       trip. -->
+  <arg name="sim_time" default="$(eval not arg('realtime') and arg('mode') != 'train')"/>
+  <param name="use_sim_time" value="$(arg sim_time)"/>
 
   <include file="$(find ppo_tracking)/launch/plant.launch">
     <arg name="experiment" value="$(arg experiment)"/>

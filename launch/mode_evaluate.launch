@@ -5,7 +5,7 @@
   <arg name="experiment" doc="smooth | discontinuities | offsets (config/experiments/)"/>
   <arg name="reference_set" default="test" doc="training | evaluation | test"/>
   <arg name="first_reference" default="0" doc="index of the first reference of the set"/>
-  <arg name="episodes" default="100" doc="how many references (episodes) to play"/>
+  <arg name="episodes" default="" doc="how many references (episodes) to play; empty: 100"/>
   <arg name="output" default="" doc="results JSON (none when empty)"/>
 
   <node name="evaluator" pkg="ppo_tracking" type="evaluator" output="screen" required="true">
@@ -13,7 +13,7 @@
     <param name="experiment" value="$(arg experiment)"/>
     <param name="reference_set" value="$(arg reference_set)"/>
     <param name="first_reference" value="$(arg first_reference)"/>
-    <param name="episodes" value="$(arg episodes)"/>
+    <param name="episodes" value="$(eval arg('episodes') or 100)"/>
     <param name="output" value="$(arg output)"/>
   </node>
 </launch>

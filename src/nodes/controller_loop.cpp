@@ -81,12 +81,13 @@ void ControllerLoop::act(const ShaftSpeeds& speeds, const ReferenceHorizon& refe
   torque.log_probability = 0.0;
   torque.policy_version = 0;
   torque.controller = controller_->name();
-  if (hooks_.acted) hooks_.acted(speeds, reference, torque);
+  if (hooks_.amend) hooks_.amend(torque);
   if (!waitForSubscribers(torque_, expected_subscribers_, peer_timeout_))
     ROS_WARN("publishing ClutchTorque although %s",
              describeSubscribers(torque_, expected_subscribers_).c_str());
   torque_.publish(torque);
   statistics_.stepped();
+  if (hooks_.acted) hooks_.acted(speeds, reference);
 }
 
 }  // namespace ppo_tracking::nodes

@@ -7,6 +7,7 @@
 #include <numeric>
 
 #include "ppo_tracking/ResetEpisode.h"
+#include "ppo_tracking/ros/peer_connections.hpp"
 
 namespace ppo_tracking::nodes {
 
@@ -21,8 +22,6 @@ EpisodeClient::EpisodeClient(const ros::NodeHandle& handle, ros::WallDuration ep
       collect_transitions_(collect_transitions),
       spinner_(1, &queue_) {
   handle_.setCallbackQueue(&queue_);
-  reference_reset_ = handle_.serviceClient<ResetEpisode>("reference/reset_episode");
-  plant_reset_ = handle_.serviceClient<ResetEpisode>("plant/reset_episode");
   speeds_ = handle_.subscribe("shaft_speeds", 1000, &EpisodeClient::onSpeeds, this,
                               ros::TransportHints().tcpNoDelay());
   torque_ = handle_.subscribe("clutch_torque", 1000, &EpisodeClient::onTorque, this,
@@ -34,11 +33,8 @@ EpisodeClient::EpisodeClient(const ros::NodeHandle& handle, ros::WallDuration ep
 }
 
 void EpisodeClient::waitForServices(ros::WallDuration timeout) {
-  for (ros::ServiceClient* service : {&reference_reset_, &plant_reset_})
-    if (!ros::service::waitForService(service->getService(),
-                                      static_cast<int>(timeout.toSec() * 1000.0)))
-      throw EpisodeError("service " + service->getService() + " not available after " +
-                         std::to_string(timeout.toSec()) + " s");
+  reference_reset_ = connectService<ResetEpisode>(handle_, "reference/reset_episode", timeout);
+  plant_reset_ = connectService<ResetEpisode>(handle_, "plant/reset_episode", timeout);
 }
 
 void EpisodeClient::reset(ros::ServiceClient& service, const EpisodeSpec& spec) {
@@ -72,8 +68,8 @@ PlayedEpisode EpisodeClient::play(const EpisodeSpec& spec) {
     throw EpisodeError("episode " + std::to_string(spec.episode) + " did not end within " +
                        std::to_string(episode_timeout_.toSec()) + " s (" +
                        std::to_string(std::count(received_.begin(), received_.end(), true)) +
-                       " steps, " + std::to_string(transitions_.size()) +
-                       " transitions received)");
+                       " steps, " + std::to_string(transitions_.size()) + " transitions received" +
+                       (controller_.empty() ? ", no ClutchTorque)" : ")"));
   const auto missing = std::find(received_.begin(), received_.end(), false);
   if (missing != received_.end())
     throw EpisodeError("episode " + std::to_string(spec.episode) + ": no ShaftSpeeds of step " +
@@ -84,7 +80,10 @@ PlayedEpisode EpisodeClient::play(const EpisodeSpec& spec) {
 }
 
 bool EpisodeClient::complete() const {
-  if (!ended_ || !collect_transitions_) return ended_;
+  // The ClutchTorque messages come on their own connection and may trail the
+  // final ShaftSpeeds: wait for the controller's name too.
+  if (!ended_ || controller_.empty()) return false;
+  if (!collect_transitions_) return true;
   const std::size_t steps = rewards_.size();
   return transitions_.size() == steps && (steps == 0 || transitions_.rbegin()->first == steps - 1);
 }
@@ -115,7 +114,9 @@ void EpisodeClient::onTransition(const Transition::ConstPtr& transition) {
 
 void EpisodeClient::onTorque(const ClutchTorque::ConstPtr& torque) {
   std::lock_guard<std::mutex> lock(mutex_);
-  if (torque->episode == episode_) controller_ = torque->controller;
+  if (torque->episode != episode_ || !controller_.empty()) return;
+  controller_ = torque->controller;
+  episode_ended_.notify_one();
 }
 
 }  // namespace ppo_tracking::nodes

@@ -30,8 +30,8 @@ bool LatencyRecorder::serve(GetLatency::Request& request, GetLatency::Response& 
     response.median = quantile(0.5);
     response.p99 = quantile(0.99);
     response.max = sorted.back();
-    response.mean = std::accumulate(sorted.begin(), sorted.end(), 0.0) /
-                    static_cast<double>(sorted.size());
+    response.mean =
+        std::accumulate(sorted.begin(), sorted.end(), 0.0) / static_cast<double>(sorted.size());
   }
   if (request.clear) {
     samples_.clear();

@@ -32,8 +32,10 @@ PpoPolicyNode::PpoPolicyNode(ros::NodeHandle& handle, ros::NodeHandle& private_h
     : layout_(layoutParameter(parameters)),
       loop_(handle, private_handle, parameters, layout_.horizon(),
             [this] { return controllerForEpisode(); },
-            {[this](const ShaftSpeeds& speeds, const ReferenceHorizon& horizon,
-                    ClutchTorque& torque) { acted(speeds, horizon, torque); },
+            {[this](ClutchTorque& torque) { amend(torque); },
+             [this](const ShaftSpeeds& speeds, const ReferenceHorizon& horizon) {
+               acted(speeds, horizon);
+             },
              [this](const ShaftSpeeds& speeds, const ReferenceHorizon& horizon) {
                transitions_.finalState(speeds, horizon);
              }}),
@@ -49,8 +51,8 @@ PpoPolicyNode::PpoPolicyNode(ros::NodeHandle& handle, ros::NodeHandle& private_h
     return;
   }
   try {
-    next_.emplace(Policy{makePolicyController(readWeightsFile(path, expectationOf(layout_))),
-                         false, Random(0), 0});
+    next_.emplace(Policy{makePolicyController(readWeightsFile(path, expectationOf(layout_))), false,
+                         Random(0), 0});
   } catch (const WeightsFileError& e) {
     parameters.fail("weights_file", e.what());
   }
@@ -67,14 +69,16 @@ Controller* PpoPolicyNode::controllerForEpisode() {
   return &current_->controller;
 }
 
-void PpoPolicyNode::acted(const ShaftSpeeds& speeds, const ReferenceHorizon& horizon,
-                          ClutchTorque& torque) {
-  const PolicyAction<float>& action = current_->controller.lastAction();
+void PpoPolicyNode::amend(ClutchTorque& torque) const {
   torque.exploring = current_->exploring;
-  torque.log_probability = action.log_probability;
+  torque.log_probability = current_->controller.lastAction().log_probability;
   torque.policy_version = current_->version;
-  transitions_.acted(speeds, horizon, current_->controller.layout(), action, current_->exploring,
-                     current_->version, current_->stream.state());
+}
+
+void PpoPolicyNode::acted(const ShaftSpeeds& speeds, const ReferenceHorizon& horizon) {
+  transitions_.acted(speeds, horizon, current_->controller.layout(),
+                     current_->controller.lastAction(), current_->exploring, current_->version,
+                     current_->stream.state());
 }
 
 bool PpoPolicyNode::queue(const std::string& subject,

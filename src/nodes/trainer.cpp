@@ -8,6 +8,7 @@
 #include "ppo_tracking/SetPolicy.h"
 #include "ppo_tracking/evaluation.hpp"
 #include "ppo_tracking/ros/experiment_library.hpp"
+#include "ppo_tracking/ros/peer_connections.hpp"
 #include "ppo_tracking/ros/policy_messages.hpp"
 #include "ppo_tracking/training/run_files.hpp"
 
@@ -54,29 +55,25 @@ TrainerNode::TrainerNode(ros::NodeHandle& handle, const ParameterReader& paramet
       start_timeout_(parameters.seconds("start_timeout", 60.0)),
       client_(handle, ros::WallDuration(parameters.seconds("episode_timeout", 10.0)),
               /*collect_transitions=*/true),
-      set_policy_(handle.serviceClient<SetPolicy>("ppo_policy/set_policy", /*persistent=*/true)) {}
+      handle_(handle) {}
 
 int TrainerNode::run() {
   try {
     client_.waitForServices(start_timeout_);
-    if (!set_policy_.waitForExistence(start_timeout_))
-      throw EpisodeError("service " + set_policy_.getService() + " not available after " +
-                         std::to_string(start_timeout_.toSec()) + " s");
+    set_policy_ = connectService<SetPolicy>(handle_, "ppo_policy/set_policy", start_timeout_);
     const RunFiles files(
         runDirectory(options_.results_dir, job_.experiment, job_.argument, job_.run));
     if (files.finished()) {
-      ROS_INFO("%s is finished already (%s exists)", files.directory.c_str(),
-               files.test().c_str());
+      ROS_INFO("%s is finished already (%s exists)", files.directory.c_str(), files.test().c_str());
       return 0;
     }
     const TrainingProtocol& protocol = options_.config.training;
-    ROS_INFO("training %s run %d on %s through the graph: %d episodes of %d epochs", 
+    ROS_INFO("training %s run %d on %s through the graph: %d episodes of %d epochs",
              job_.argument.c_str(), job_.run, job_.experiment.c_str(), protocol.episodes,
              protocol.epochs_per_episode);
-    trainRun(
-        job_, options_, [this](int episode, const TrainingRun& run) { report(episode, run); },
-        {[this](TrainingRun& run) { trainEpisode(run); },
-         [this](const TrainingRun& run) { return testRewards(run); }});
+    trainRun(job_, options_, [this](int episode, const TrainingRun& run) { report(episode, run); },
+             {[this](TrainingRun& run) { trainEpisode(run); },
+              [this](const TrainingRun& run) { return testRewards(run); }});
     ROS_INFO("wrote %s", files.directory.c_str());
     return 0;
   } catch (const std::exception& e) {
@@ -88,10 +85,10 @@ int TrainerNode::run() {
 void TrainerNode::setPolicy(const PolicyUpdate& update) {
   SetPolicy call;
   call.request.update = update;
-  if (!set_policy_.call(call)) throw EpisodeError("call of " + set_policy_.getService() + " failed");
+  if (!set_policy_.call(call))
+    throw EpisodeError("call of " + set_policy_.getService() + " failed");
   if (!call.response.ok)
-    throw EpisodeError(set_policy_.getService() + " refused the weights: " +
-                       call.response.message);
+    throw EpisodeError(set_policy_.getService() + " refused the weights: " + call.response.message);
 }
 
 PlayedEpisode TrainerNode::play(const std::string& reference_set, std::uint32_t reference_index) {
@@ -145,8 +142,7 @@ std::vector<double> TrainerNode::testRewards(const TrainingRun& run) {
 void TrainerNode::report(int episode, const TrainingRun& run) const {
   const CurvePoint& point = run.curve().back();
   const bool evaluated = !std::isnan(point.evaluation_reward);
-  if (!evaluated && episode % options_.config.training.progress_period != 0 &&
-      !run.trainingDone())
+  if (!evaluated && episode % options_.config.training.progress_period != 0 && !run.trainingDone())
     return;
   const std::string evaluation =
       evaluated ? ", evaluation " + std::to_string(point.evaluation_reward) : "";

@@ -8,8 +8,7 @@
 
 namespace ppo_tracking::nodes {
 
-TransitionRecorder::TransitionRecorder(ros::NodeHandle& handle,
-                                       std::uint32_t expected_subscribers,
+TransitionRecorder::TransitionRecorder(ros::NodeHandle& handle, std::uint32_t expected_subscribers,
                                        ros::WallDuration peer_timeout)
     : expected_subscribers_(expected_subscribers),
       peer_timeout_(peer_timeout),
@@ -25,8 +24,7 @@ std::vector<float> TransitionRecorder::argumentOf(const ShaftSpeeds& speeds,
 
 void TransitionRecorder::acted(const ShaftSpeeds& speeds, const ReferenceHorizon& horizon,
                                const ArgumentLayout& layout, const PolicyAction<float>& action,
-                               bool exploring, std::uint32_t version,
-                               const Random::State& stream) {
+                               bool exploring, std::uint32_t version, const Random::State& stream) {
   std::vector<float> argument = argumentOf(speeds, horizon, layout);
   complete(speeds, argument);
   Transition transition;

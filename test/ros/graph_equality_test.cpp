@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "../unit/temporary_directory.hpp"
 #include "ppo_tracking/episode_runner.hpp"
 #include "ppo_tracking/experiment.hpp"
 #include "ppo_tracking/pi_controller.hpp"
@@ -15,6 +16,8 @@
 #include "ppo_tracking/ros/episode_client.hpp"
 #include "ppo_tracking/ros/experiment_library.hpp"
 #include "ppo_tracking/ros/parameter_reader.hpp"
+#include "ppo_tracking/training/policy_controller.hpp"
+#include "test_policy.hpp"
 
 namespace ppo_tracking {
 namespace {
@@ -23,16 +26,28 @@ using nodes::EpisodeClient;
 using nodes::ParameterReader;
 using nodes::PlayedEpisode;
 
-// The controller the graph runs, built headless from the same parameters.
+// The controller the graph runs, built headless from the same parameters. A
+// policy is trained briefly here, written to a weights file and loaded by
+// both the policy node and the headless controller.
 std::unique_ptr<Controller> headlessController(const ParameterReader& parameters,
                                                const Experiment& experiment) {
   const DriveTrainParameters& plant = experiment.plant().drive_train;
-  if (parameters.choice("controller", {"pi", "oracle"}, "pi") == "pi")
+  const std::string controller = parameters.choice("controller", {"pi", "oracle", "policy"}, "pi");
+  if (controller == "pi")
     return std::make_unique<PiController>(loadPiGains(parameters.text("gains_file")),
                                           plant.input_torque, plant.time_step);
-  return std::make_unique<PreviewOracle>(plant, experiment.config().lag,
-                                         experiment.config().reward_beta,
-                                         parameters.integer("horizon", 0, 100));
+  if (controller == "oracle")
+    return std::make_unique<PreviewOracle>(plant, experiment.config().lag,
+                                           experiment.config().reward_beta,
+                                           parameters.integer("horizon", 0, 100));
+  const TemporaryDirectory directory;
+  const std::string path = directory.path("policy.weights");
+  writeWeightsFile(path, test::trainedWeights(experiment, parameters.text("argument"),
+                                              parameters.text("ppo_config"), 2));
+  EXPECT_TRUE(ros::service::waitForService("/ppo_policy/load_policy", 20000));
+  const LoadPolicy::Response loaded = test::loadPolicy(path);
+  EXPECT_TRUE(loaded.ok) << loaded.message;
+  return std::make_unique<PolicyController>(loadPolicyController(path));
 }
 
 TEST(GraphEquality, RewardsMatchTheHeadlessRunBitwise) {
@@ -50,7 +65,7 @@ TEST(GraphEquality, RewardsMatchTheHeadlessRunBitwise) {
     const auto index = static_cast<std::uint32_t>(i);
     const PlayedEpisode played = client.play({"", "test", index, index + 1});
     const Trajectory headless = runEpisode(environment, *controller, references[i]);
-    EXPECT_EQ(played.controller, controller->name());
+    EXPECT_EQ(played.controller, controller->name()) << "test reference " << i;
     ASSERT_EQ(played.rewards.size(), headless.reward.size()) << "episode " << i;
     double episodic_reward = 0.0;
     for (std::size_t k = 0; k < played.rewards.size(); ++k) {

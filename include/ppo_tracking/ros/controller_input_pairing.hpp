@@ -16,11 +16,11 @@ namespace ppo_tracking::nodes {
 
 // Pairs a controller's two inputs of one plant step, the ShaftSpeeds and the
 // ReferenceHorizon of (episode, step k), by their indices, whatever order
-// they arrive in, and hands each pair on exactly once (the final state of an
-// episode too: the controller loop decides what to do with it). Rejects (and counts)
-// horizons of the wrong length, duplicates, and inputs of a step at or before
-// the last one handed on; drops an input whose partner has not come within
-// the timeout, with a warning. Used by every controller node.
+// they arrive in, and hands each pair on exactly once (the episode's final
+// state too: the controller loop decides what to do with it). Rejects (and
+// counts) horizons of the wrong length, duplicates, and inputs of a step at
+// or before the last one handed on; drops an input whose partner has not
+// come within the timeout, with a warning. Used by every controller node.
 class ControllerInputPairing {
  public:
   using Handler = std::function<void(const ShaftSpeeds&, const ReferenceHorizon&)>;

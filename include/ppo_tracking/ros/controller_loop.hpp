@@ -36,11 +36,13 @@ class ControllerLoop {
   using ControllerForEpisode = std::function<Controller*()>;
 
   // What a learning controller (the PPO policy node) adds to each step:
-  // `acted` amends the torque of step k before it is published (the sample,
-  // its log-probability, the policy version); `final_state` gets the
+  // `amend` completes the torque of step k before it is published (the
+  // sample, its log-probability, the policy version), `acted` follows its
+  // publication, off the loop's critical path; `final_state` gets the
   // episode's final state, which no torque answers.
   struct StepHooks {
-    std::function<void(const ShaftSpeeds&, const ReferenceHorizon&, ClutchTorque&)> acted;
+    std::function<void(ClutchTorque&)> amend;
+    std::function<void(const ShaftSpeeds&, const ReferenceHorizon&)> acted;
     std::function<void(const ShaftSpeeds&, const ReferenceHorizon&)> final_state;
   };
 

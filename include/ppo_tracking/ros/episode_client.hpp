@@ -33,8 +33,8 @@ struct EpisodeSpec {
 };
 
 struct PlayedEpisode {
-  std::vector<double> rewards;  // r_0 .. r_K-1 as the plant reported them
-  std::string controller;       // the name on the episode's ClutchTorque messages
+  std::vector<double> rewards;          // r_0 .. r_K-1 as the plant reported them
+  std::string controller;               // the name on the episode's ClutchTorque messages
   std::vector<Transition> transitions;  // steps 0 .. K-1, when the client collects them
 };
 
@@ -52,7 +52,8 @@ class EpisodeClient {
   EpisodeClient(const ros::NodeHandle& handle, ros::WallDuration episode_timeout,
                 bool collect_transitions = false);
 
-  // Throws EpisodeError when a service is not there within the timeout.
+  // Connects to the reset services, before the first play(); throws
+  // std::runtime_error when one is not there within the timeout.
   void waitForServices(ros::WallDuration timeout);
   // Throws EpisodeError when a reset is refused or the episode (with its
   // transitions) does not end within the episode timeout.
@@ -63,7 +64,7 @@ class EpisodeClient {
   void onSpeeds(const ShaftSpeeds::ConstPtr& speeds);
   void onTorque(const ClutchTorque::ConstPtr& torque);
   void onTransition(const Transition::ConstPtr& transition);
-  bool complete() const;  // the episode ended and every transition is in
+  bool complete() const;  // ended, a torque seen, and every transition in
 
   ros::CallbackQueue queue_;
   ros::NodeHandle handle_;

@@ -1,10 +1,13 @@
 #pragma once
 
+#include <ros/node_handle.h>
 #include <ros/publisher.h>
+#include <ros/service.h>
 #include <ros/subscriber.h>
 #include <ros/wall_timer.h>
 
 #include <cstdint>
+#include <stdexcept>
 #include <string>
 
 namespace ppo_tracking::nodes {
@@ -22,5 +25,19 @@ bool waitForPublishers(const ros::Subscriber& subscriber, std::uint32_t count,
 // "shaft_speeds has 1 of 3 subscribers" for warnings and refusals.
 std::string describeSubscribers(const ros::Publisher& publisher, std::uint32_t expected);
 std::string describePublishers(const ros::Subscriber& subscriber, std::uint32_t expected);
+
+// A persistent client of the service `name` (one connection for all its
+// calls, instead of one per call), made once the service exists: made
+// before, its first call sometimes fails. Throws std::runtime_error when the
+// service is not there within the timeout.
+template <typename Service>
+ros::ServiceClient connectService(ros::NodeHandle& handle, const std::string& name,
+                                  ros::WallDuration timeout) {
+  const std::string service = handle.resolveName(name);
+  if (!ros::service::waitForService(service, static_cast<int>(timeout.toSec() * 1000.0)))
+    throw std::runtime_error("service " + service + " not available after " +
+                             std::to_string(timeout.toSec()) + " s");
+  return handle.serviceClient<Service>(name, /*persistent=*/true);
+}
 
 }  // namespace ppo_tracking::nodes

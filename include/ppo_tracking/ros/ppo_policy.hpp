@@ -44,7 +44,8 @@ class PpoPolicyNode {
   };
 
   Controller* controllerForEpisode();
-  void acted(const ShaftSpeeds& speeds, const ReferenceHorizon& horizon, ClutchTorque& torque);
+  void amend(ClutchTorque& torque) const;
+  void acted(const ShaftSpeeds& speeds, const ReferenceHorizon& horizon);
   bool loadPolicy(LoadPolicy::Request& request, LoadPolicy::Response& response);
   bool setPolicy(SetPolicy::Request& request, SetPolicy::Response& response);
   // Reads weights with `read` (which checks them against the node's layout)

@@ -45,8 +45,9 @@ class TrainerNode {
   int test_references_;
   ros::WallDuration start_timeout_;
   EpisodeClient client_;
-  ros::ServiceClient set_policy_;
-  std::uint32_t episode_ = 0;  // the graph's episode index of the last episode played
+  ros::NodeHandle handle_;
+  ros::ServiceClient set_policy_;  // connected by run()
+  std::uint32_t episode_ = 0;      // the graph's episode index of the last episode played
   Eigen::VectorXf argument_;
   Eigen::VectorXf next_argument_;
 };

@@ -56,8 +56,8 @@ void checkExpectation(const std::string& source, const PolicyWeights& weights,
       dimension != expected.dimension)
     throw WeightsFileError(
         Reason::Mismatch,
-        source + " holds " +
-            describeArgument(weights.argument_kind, weights.horizon, dimension) + ", expected " +
+        source + " holds " + describeArgument(weights.argument_kind, weights.horizon, dimension) +
+            ", expected " +
             describeArgument(expected.argument_kind, expected.horizon, expected.dimension));
   const auto checkShape = [&](const char* which, const MlpShape& held,
                               const std::optional<MlpShape>& wanted) {

@@ -1,0 +1,182 @@
+#pragma once
+
+// What the graph benchmarks share: the episode driver, which hands an
+// untrained policy of the full-size PPO config to the policy node and plays
+// the measured episodes; the policy's inference latency; and the wall times
+// at which the bench node saw each step's ShaftSpeeds and ClutchTorque.
+
+#include <ros/ros.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <cstdio>
+#include <map>
+#include <mutex>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "ppo_tracking/ClutchTorque.h"
+#include "ppo_tracking/GetLatency.h"
+#include "ppo_tracking/LoadPolicy.h"
+#include "ppo_tracking/ShaftSpeeds.h"
+#include "ppo_tracking/experiment.hpp"
+#include "ppo_tracking/ros/episode_client.hpp"
+#include "ppo_tracking/ros/experiment_library.hpp"
+#include "ppo_tracking/ros/parameter_reader.hpp"
+#include "ppo_tracking/training/ppo_config.hpp"
+#include "ppo_tracking/training/training_run.hpp"
+
+namespace ppo_tracking::bench {
+
+// Writes the untrained actor of `argument` with the networks of `ppo_config`
+// to `path` and loads it into /ppo_policy.
+inline void loadUntrainedPolicy(const Experiment& experiment, const std::string& argument,
+                                const std::string& ppo_config, const std::string& path) {
+  const TrainingRun run(experiment,
+                        ArgumentLayout::parse(argument, experiment.plant().operating_point),
+                        loadPpoConfig(ppo_config), 0);
+  writeWeightsFile(path, run.currentWeights());
+  LoadPolicy call;
+  call.request.path = path;
+  if (!ros::service::waitForService("/ppo_policy/load_policy", 60000) ||
+      !ros::service::call("/ppo_policy/load_policy", call) || !call.response.ok)
+    throw std::runtime_error("/ppo_policy/load_policy failed: " + call.response.message);
+}
+
+inline GetLatency::Response policyLatency(bool clear) {
+  GetLatency call;
+  call.request.clear = clear;
+  if (!ros::service::call("/ppo_policy/get_latency", call))
+    throw std::runtime_error("call of /ppo_policy/get_latency failed");
+  return call.response;
+}
+
+inline void printLatency(const std::string& argument, const GetLatency::Response& latency) {
+  std::printf(
+      "ppo_policy %s inference (argument, network, sample) over %lu steps: median %.2f us, "
+      "p99 %.2f us, max %.2f us, mean %.2f us\n",
+      argument.c_str(), static_cast<unsigned long>(latency.count), latency.median * 1e6,
+      latency.p99 * 1e6, latency.max * 1e6, latency.mean * 1e6);
+}
+
+// Value at quantile q of `values` (sorted here).
+inline double quantile(std::vector<double> values, double q) {
+  if (values.empty()) return 0.0;
+  std::sort(values.begin(), values.end());
+  return values[static_cast<std::size_t>(q * static_cast<double>(values.size() - 1) + 0.5)];
+}
+
+// When this node saw each (episode, step): the ShaftSpeeds (with its stamp)
+// and the ClutchTorque answering it. Needs a spinner on the global queue.
+class StepClock {
+ public:
+  using Key = std::pair<std::uint32_t, std::uint32_t>;
+  struct Speeds {
+    double stamp;    // the plant's header stamp, s
+    double arrival;  // wall time here, s
+  };
+
+  explicit StepClock(ros::NodeHandle& handle)
+      : speeds_(handle.subscribe<ShaftSpeeds>(
+            "shaft_speeds", 1000,
+            [this](const ShaftSpeeds::ConstPtr& speeds) {
+              const double now = ros::WallTime::now().toSec();
+              std::lock_guard<std::mutex> lock(mutex_);
+              speeds_seen_[{speeds->episode, speeds->step}] = {speeds->header.stamp.toSec(), now};
+            },
+            ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay())),
+        torque_(handle.subscribe<ClutchTorque>(
+            "clutch_torque", 1000,
+            [this](const ClutchTorque::ConstPtr& torque) {
+              const double now = ros::WallTime::now().toSec();
+              std::lock_guard<std::mutex> lock(mutex_);
+              torques_seen_[{torque->episode, torque->step}] = now;
+            },
+            ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay())) {}
+
+  std::map<Key, Speeds> speeds() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return speeds_seen_;
+  }
+  std::map<Key, double> torques() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return torques_seen_;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::map<Key, Speeds> speeds_seen_;
+  std::map<Key, double> torques_seen_;
+  ros::Subscriber speeds_;
+  ros::Subscriber torque_;
+};
+
+// The bench node's episode driver: reads ~experiment, ~argument (the policy
+// node's layout), ~ppo_config and ~episodes, loads an untrained policy into
+// the policy node and plays a warm-up episode (graph episode 1).
+class BenchDriver {
+ public:
+  static constexpr std::uint32_t kFirstEpisode = 2;  // of the measured episodes
+
+  BenchDriver(ros::NodeHandle& handle, int default_episodes)
+      : parameters_(ros::NodeHandle("~")),
+        experiment_(nodes::loadExperimentParameter(parameters_)),
+        argument_(parameters_.text("argument")),
+        episodes_(parameters_.integer("episodes", 1, 1000000, default_episodes)),
+        client_(handle, ros::WallDuration(30.0)),
+        clock_(handle) {
+    client_.waitForServices(ros::WallDuration(60.0));
+    const std::string weights = "/tmp/ros_bench_" + std::to_string(::getpid()) + ".weights";
+    loadUntrainedPolicy(experiment_, argument_, parameters_.text("ppo_config"), weights);
+    std::remove(weights.c_str());
+    client_.play({"", "test", 0, 1});  // the policy takes its weights
+    policyLatency(/*clear=*/true);
+  }
+
+  // Plays the ~episodes measured episodes on the test references; returns
+  // the steps played.
+  long playEpisodes() {
+    const auto references = static_cast<std::uint32_t>(experiment_.config().test_references);
+    long steps = 0;
+    for (std::uint32_t m = 0; m < static_cast<std::uint32_t>(episodes_); ++m)
+      steps += static_cast<long>(
+          client_.play({"", "test", m % references, kFirstEpisode + m}).rewards.size());
+    return steps;
+  }
+
+  const Experiment& experiment() const { return experiment_; }
+  const std::string& argument() const { return argument_; }
+  int episodes() const { return episodes_; }
+  StepClock& clock() { return clock_; }
+
+ private:
+  nodes::ParameterReader parameters_;
+  Experiment experiment_;
+  std::string argument_;
+  int episodes_;
+  nodes::EpisodeClient client_;
+  StepClock clock_;
+};
+
+// The main of a bench node: `run` gets the driver once the policy is
+// loaded; errors go to stderr and the exit code.
+template <typename Run>
+int runBench(int argc, char** argv, const char* name, int default_episodes, Run&& run) {
+  ros::init(argc, argv, name);
+  ros::NodeHandle handle;
+  ros::AsyncSpinner spinner(1);  // the StepClock's callbacks
+  spinner.start();
+  try {
+    BenchDriver driver(handle, default_episodes);
+    run(driver);
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: %s\n", name, e.what());
+    return 1;
+  }
+}
+
+}  // namespace ppo_tracking::bench

@@ -1,0 +1,22 @@
+<!-- The PPO policy node of one argument layout (controller_cppo, _gppo and
+     _rppo.launch). -->
+<launch>
+  <arg name="argument" doc="CPPO, or GPPO or RPPO with N appended: GPPO1, RPPO3"/>
+  <arg name="policy_weights" default=""
+       doc="weights to act with from the first episode; empty: wait for load_policy or the trainer"/>
+  <arg name="torque_subscribers" default="1" doc="clutch_torque subscribers the first torque waits for"/>
+  <arg name="transition_subscribers" default="0"
+       doc="transitions subscribers (the trainer) each transition waits for"/>
+
+  <node name="ppo_policy" pkg="ppo_tracking" type="ppo_policy" output="screen" required="true">
+    <!-- The megabyte buffers of each weights update stay mapped between
+         episodes instead of being fresh (page-faulting) memory every time. -->
+    <env name="MALLOC_MMAP_THRESHOLD_" value="67108864"/>
+    <env name="MALLOC_TRIM_THRESHOLD_" value="268435456"/>
+    <rosparam file="$(find ppo_tracking)/config/ros/controller_node.yaml" command="load"/>
+    <param name="argument" value="$(arg argument)"/>
+    <param name="weights_file" value="$(arg policy_weights)"/>
+    <param name="expected_subscribers" value="$(arg torque_subscribers)"/>
+    <param name="transition_subscribers" value="$(arg transition_subscribers)"/>
+  </node>
+</launch>
