@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # Command one of the README: installs, builds and runs the default experiment
 # end to end on the smooth references: fits the PI gains with Ceres, trains a
-# short RPPO1 run (EPISODES, default 200 of the paper's 2000), then scores
-# PI, the preview oracle and the trained policy on the 100 shared test
-# references and prints the table. Results land in results/main/.
+# short RPPO1 run (EPISODES, default 200 of the paper's 2000) through the ROS
+# graph (roslaunch: plant, reference, ppo_policy and trainer nodes in
+# lock-step), then scores PI, the preview oracle and the trained policy on
+# the 100 shared test references and prints the table. Results land in
+# results/main/.
 set -eo pipefail
 export PATH=/usr/bin:$PATH
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -20,9 +22,14 @@ cd "$root"
 
 echo "== fitting PI gains ($experiment)"
 "$bin/fit_pi_gains" --experiment "$experiment" --quiet --output "$results/$experiment/pi_gains.yaml"
-echo "== training $argument for $episodes episodes (finished runs are kept and skipped)"
-"$bin/train" --experiment "$experiment" --arguments "$argument" --runs 1 --episodes "$episodes" \
-  --results "$results"
+echo "== training $argument for $episodes episodes through the ROS graph (a finished run is kept)"
+source "$root/build/.ws/devel/setup.bash"
+kind=$(echo "${argument:0:1}ppo" | tr '[:upper:]' '[:lower:]')
+roslaunch ppo_tracking experiment.launch experiment:="$experiment" controller:="$kind" \
+  horizon:="${argument:4}" mode:=train episodes:="$episodes" results_root:="$root/$results" 2>&1 |
+  grep --line-buffered -E "training|episode [0-9]+/|best actor|wrote|ERROR|FATAL" || true
+[ -f "$results/$experiment/$argument/run_00/test.json" ] ||
+  { echo "run_main: training through the graph did not finish"; exit 1; }
 echo "== scoring PI, the oracle and $argument on the test references"
 "$bin/evaluate" --experiment "$experiment" --pi-gains "$results/$experiment/pi_gains.yaml" \
   --oracle-horizons 0,1 --policies "$results/$experiment/$argument/run_00/best.weights" \
