@@ -57,6 +57,11 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(ppo_tracking_unit_tests ppo_tracking_core GTest::gtest_main)
   ppo_tracking_target_options(ppo_tracking_unit_tests)
 
+  # The statistics behind docs/results' claim verdicts (scripts/paper_claims.py).
+  add_test(NAME python_result_statistics
+           COMMAND /usr/bin/python3 -m unittest discover -s ${PROJECT_SOURCE_DIR}/scripts
+                   -p "test_*.py")
+
   # launch/experiment.launch resolves, with every node it starts.
   find_package(roslaunch REQUIRED)
   foreach(controller pi oracle cppo gppo rppo)

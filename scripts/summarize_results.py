@@ -20,6 +20,9 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+from paper_claims import claims_section  # noqa: E402
+from result_statistics import mean_std, sample_std  # noqa: E402
+
 PAPER = {
     "smooth": {"CPPO": (-0.303, 0.027), "GPPO1": (-0.035, 0.020), "RPPO1": (-0.030, 0.020),
                "PI": (-0.069, 1.534)},
@@ -48,13 +51,6 @@ def save_figure(figure, path):
     figure.savefig(temporary, dpi=120, bbox_inches="tight", format="png")
     plt.close(figure)
     os.replace(temporary, path)
-
-
-def mean_std(values):
-    if not values:
-        return float("nan"), float("nan")
-    mean = sum(values) / len(values)
-    return mean, math.sqrt(sum((v - mean) ** 2 for v in values) / len(values))
 
 
 def argument_rank(name):
@@ -92,15 +88,18 @@ def reference_rows(experiment_dir):
 def table(experiment, rows):
     paper = PAPER.get(experiment, {})
     lines = [f"### {experiment}", "",
-             "| controller | runs | mean episodic reward | std | spread of run means | paper mean | paper std |",
-             "|---|---:|---:|---:|---:|---:|---:|"]
+             "| controller | runs | mean episodic reward | std over test episodes "
+             "| std of run means | range of run means | paper mean | paper std |",
+             "|---|---:|---:|---:|---:|---:|---:|---:|"]
     for row in rows:
         mean, std = mean_std(row["rewards"])
         low, high = min(row["run_means"]), max(row["run_means"])
+        over_runs = f"{sample_std(row['run_means']):.4g}" if row["runs"] > 1 else ""
         spread = f"{low:.4g} .. {high:.4g}" if row["runs"] > 1 else ""
         p = paper.get(row["controller"])
         paper_text = f"{p[0]} | {p[1]}" if p else " | "
-        lines.append(f"| {row['controller']} | {row['runs']} | {mean:.4g} | {std:.4g} | {spread} | {paper_text} |")
+        lines.append(f"| {row['controller']} | {row['runs']} | {mean:.4g} | {std:.4g} "
+                     f"| {over_runs} | {spread} | {paper_text} |")
     return "\n".join(lines) + "\n"
 
 
@@ -203,7 +202,11 @@ def plot_rewards(experiment, rows, out_dir):
     stats = [mean_std(r["rewards"]) for r in rows]
     costs = [max(-m, 1e-9) for m, _ in stats]
     axis.bar(names, costs, yerr=[s for _, s in stats], capsize=4, color="tab:blue", alpha=0.7,
-             label="ours (mean, std)")
+             label="ours (mean, std over test episodes)")
+    runs = [(i, -m) for i, r in enumerate(rows) if r["runs"] > 1 for m in r["run_means"]]
+    if runs:
+        axis.scatter([i for i, _ in runs], [max(c, 1e-9) for _, c in runs], color="black", s=8,
+                     zorder=3, label="mean of one run")
     paper = PAPER.get(experiment, {})
     xs = [i for i, n in enumerate(names) if n in paper]
     axis.scatter(xs, [-paper[names[i]][0] for i in xs], color="tab:red", zorder=3, label="paper mean")
@@ -223,50 +226,76 @@ def read_rows(path):
         return json.load(f)["rows"]
 
 
-def matrix(title, cells, row_names, column_names):
-    lines = [f"### {title}", "", "| | " + " | ".join(column_names) + " |",
-             "|---|" + "---:|" * len(column_names)]
-    for row in row_names:
-        values = []
-        for column in column_names:
-            cell = cells.get((row, column))
-            values.append(f"{cell[0]:.4g} ({cell[1]:.3g})" if cell else "")
-        lines.append(f"| {row} | " + " | ".join(values) + " |")
-    return "\n".join(lines) + "\n"
+class Matrix:
+    """A controller x column table of (mean, std) cells, as markdown and heatmap."""
+
+    def __init__(self, title, name):
+        self.title, self.name, self.cells, self.rows, self.columns = title, name, {}, [], []
+
+    def add(self, row, column, mean, std):
+        if row not in self.rows:
+            self.rows.append(row)
+        if column not in self.columns:
+            self.columns.append(column)
+        self.cells[(row, column)] = (mean, std)
+
+    def markdown(self, figure):
+        lines = [f"### {self.title}", "", f"![]({os.path.basename(figure)})", "",
+                 "| | " + " | ".join(self.columns) + " |", "|---|" + "---:|" * len(self.columns)]
+        for row in self.rows:
+            values = []
+            for column in self.columns:
+                cell = self.cells.get((row, column))
+                values.append(f"{cell[0]:.4g} ({cell[1]:.3g})" if cell else "")
+            lines.append(f"| {row} | " + " | ".join(values) + " |")
+        return "\n".join(lines) + "\n"
+
+    def heatmap(self, out_dir):
+        """log10 of the cost (-mean) per cell, each annotated with its mean."""
+        costs = [[math.log10(max(-self.cells[(r, c)][0], 1e-6)) if (r, c) in self.cells
+                  else float("nan") for c in self.columns] for r in self.rows]
+        figure, axis = plt.subplots(figsize=(1.6 * len(self.columns) + 3, 0.4 * len(self.rows) + 2))
+        image = axis.imshow(costs, cmap="viridis", aspect="auto")
+        for i, row in enumerate(self.rows):
+            for j, column in enumerate(self.columns):
+                if (row, column) in self.cells:
+                    bright = image.norm(costs[i][j]) > 0.6
+                    axis.text(j, i, f"{self.cells[(row, column)][0]:.3g}", ha="center",
+                              va="center", fontsize=7, color="black" if bright else "white")
+        axis.set_xticks(range(len(self.columns)), self.columns, rotation=30, ha="right")
+        axis.set_yticks(range(len(self.rows)), self.rows)
+        figure.colorbar(image, ax=axis, label="log10 cost (-mean episodic reward)")
+        axis.set_title(self.title, fontsize=9)
+        out = os.path.join(out_dir, f"{self.name}.png")
+        save_figure(figure, out)
+        return out
 
 
-def generalisation_table(results):
+def generalisation_matrix(results):
     files = sorted(glob.glob(os.path.join(results, "generalisation", "*.json")))
     if not files:
-        return None
-    cells, rows, columns = {}, [], []
+        return []
+    table = Matrix("Generalisation: mean (std) episodic reward of controllers trained on one "
+                   "class (label@class) on the test references of every class", "generalisation")
     for path in files:
         tested = os.path.splitext(os.path.basename(path))[0]
-        columns.append(tested)
         for row in read_rows(path):
-            if row["controller"] not in rows:
-                rows.append(row["controller"])
-            cells[(row["controller"], tested)] = (row["mean"], row["std"])
-    return matrix("Generalisation: mean (std) episodic reward of controllers trained on one "
-                  "class (label@class) on the test references of every class", cells, rows, columns)
+            table.add(row["controller"], tested, row["mean"], row["std"])
+    return [table]
 
 
-def robustness_tables(results):
-    sections = []
+def robustness_matrices(results):
+    tables = []
     for path in sorted(glob.glob(os.path.join(results, "robustness", "*.json"))):
         experiment = os.path.splitext(os.path.basename(path))[0]
-        cells, rows, columns = {}, [], []
+        table = Matrix(f"Robustness on {experiment}: mean (std) episodic reward, "
+                       "controllers designed/trained on the nominal plant",
+                       f"{experiment}_robustness")
         for row in read_rows(path):
             controller, scenario = row["controller"].split(" @ ", 1)
-            if controller not in rows:
-                rows.append(controller)
-            if scenario not in columns:
-                columns.append(scenario)
-            cells[(controller, scenario)] = (row["mean"], row["std"])
-        sections.append(matrix(f"Robustness on {experiment}: mean (std) episodic reward, "
-                               "controllers designed/trained on the nominal plant",
-                               cells, rows, columns))
-    return sections
+            table.add(controller, scenario, row["mean"], row["std"])
+        tables.append(table)
+    return tables
 
 
 def main():
@@ -275,7 +304,7 @@ def main():
     parser.add_argument("--output", default="docs/results")
     args = parser.parse_args()
 
-    sections, summary = [], {}
+    sections, summary, rows_by_experiment = [], {}, {}
     for experiment in ["smooth", "discontinuities", "offsets"]:
         experiment_dir = os.path.join(args.results, experiment)
         if not os.path.isdir(experiment_dir):
@@ -284,8 +313,10 @@ def main():
         if not rows:
             continue
         sections.append(table(experiment, rows))
+        rows_by_experiment[experiment] = rows
         summary[experiment] = [{"controller": r["controller"], "runs": r["runs"],
                                 "mean": mean_std(r["rewards"])[0], "std": mean_std(r["rewards"])[1],
+                                "std_of_run_means": sample_std(r["run_means"]),
                                 "run_means": r["run_means"]} for r in rows]
         for figure in (plot_training(experiment, experiment_dir, args.output),
                        plot_trace(experiment, experiment_dir, args.output),
@@ -295,10 +326,11 @@ def main():
     if not sections:
         print(f"summarize_results: no results under {args.results}/", file=sys.stderr)
         return 1
-    generalisation = generalisation_table(args.results)
-    if generalisation:
-        sections.append(generalisation)
-    sections += robustness_tables(args.results)
+    sections.append(claims_section(rows_by_experiment, args.results))
+    for study in generalisation_matrix(args.results) + robustness_matrices(args.results):
+        figure = study.heatmap(args.output)
+        print(f"wrote {figure}")
+        sections.append(study.markdown(figure))
     write_atomically(os.path.join(args.output, "tables.md"), "\n".join(sections))
     write_atomically(os.path.join(args.output, "tables.json"), json.dumps(summary, indent=1) + "\n")
     print("\n".join(sections))

@@ -1,0 +1,142 @@
+"""The paper's qualitative claims, checked against the result rows.
+
+Each claim becomes a line of evidence with a stated criterion, so the
+verdicts follow the numbers as more runs land instead of going stale in
+prose. Rewards are negative; "better" means a higher mean episodic reward
+and "x-fold" the ratio of costs (negated rewards).
+"""
+import csv
+import glob
+import os
+
+from result_statistics import mann_whitney_greater, mean_std
+
+SIGNIFICANCE = 0.05
+TEN_FOLD_THRESHOLD = 5.0
+
+
+def _row(rows, controller):
+    return next((r for r in rows if r["controller"] == controller), None)
+
+
+def _compare(rows, better, worse):
+    """Evidence that row `better` beats row `worse`, or None if one is missing."""
+    a, b = _row(rows, better), _row(rows, worse)
+    if not a or not b:
+        return None
+    mean_a, mean_b = mean_std(a["rewards"])[0], mean_std(b["rewards"])[0]
+    deterministic = b["controller"].startswith(("PI", "oracle"))
+    if deterministic:
+        wins = sum(m > mean_b for m in a["run_means"])
+        p = float("nan")
+        runs = f"{wins}/{len(a['run_means'])} runs better than {worse}"
+    else:
+        _, p = mann_whitney_greater(a["run_means"], b["run_means"])
+        runs = f"{a['runs']} vs {b['runs']} runs, one-sided Mann-Whitney p = {p:.2g}"
+    return {"better": better, "worse": worse, "mean_better": mean_a, "mean_worse": mean_b,
+            "fold": mean_b / mean_a if mean_a != 0 else float("inf"), "p": p,
+            "all_runs_better": deterministic and wins == len(a["run_means"]), "runs": runs}
+
+
+def _verdict(evidence, fold_threshold=None):
+    if evidence["mean_better"] <= evidence["mean_worse"]:
+        return "does not hold"
+    significant = evidence["all_runs_better"] or evidence["p"] < SIGNIFICANCE
+    if not significant:
+        return "same direction, not yet significant"
+    if fold_threshold and evidence["fold"] < fold_threshold:
+        return f"holds, but only {evidence['fold']:.2g}-fold"
+    return "holds"
+
+
+def _evidence_line(claim, experiment, evidence, fold_threshold=None):
+    e = evidence
+    return (f"| {claim} | {experiment}: {e['better']} {e['mean_better']:.4g} vs {e['worse']} "
+            f"{e['mean_worse']:.4g} | {e['fold']:.3g}x | {e['runs']} | "
+            f"**{_verdict(e, fold_threshold)}** |")
+
+
+def _training_rewards(run_dir):
+    path = os.path.join(run_dir, "curve.csv")
+    if not os.path.exists(path):
+        return []
+    with open(path) as f:
+        return [float(r["training_reward"]) for r in csv.DictReader(f)]
+
+
+def _diverged(rewards, window=20, after=500):
+    """Whether a window-mean of the training rewards after episode `after`
+    fell below the first window's mean, i.e. below the untrained policy."""
+    if len(rewards) < after + window:
+        return False
+    start = sum(rewards[:window]) / window
+    return any(sum(rewards[i:i + window]) / window < start
+               for i in range(after, len(rewards) - window + 1))
+
+
+def _divergence_count(results, experiment, argument):
+    runs = sorted(glob.glob(os.path.join(results, experiment, argument, "run_*", "test.json")))
+    flags = [_diverged(_training_rewards(os.path.dirname(p))) for p in runs]
+    return sum(flags), len(flags)
+
+
+def _coefficient_of_variation(row):
+    mean, std = mean_std(row["rewards"])
+    return std / abs(mean) if mean else float("inf")
+
+
+def claims_section(summary, results):
+    """summary: experiment -> rows ({controller, runs, rewards, run_means})."""
+    lines = ["### The paper's claims, checked", "",
+             f"Criteria: a row beats another when its mean is higher and the per-run means "
+             f"separate (one-sided exact Mann-Whitney on run means, p < {SIGNIFICANCE}; against "
+             f"the deterministic PI, every run better). \"About ten-fold\" holds from "
+             f"{TEN_FOLD_THRESHOLD:g}x. PI's spread is large when its std/|mean| over the test "
+             f"episodes is more than twice the widest PPO row's. Divergence: a 20-episode mean "
+             f"training reward after episode 500 below the first 20 episodes' mean.", "",
+             "| claim | comparison (mean episodic reward) | cost ratio | runs | verdict |",
+             "|---|---|---:|---|---|"]
+    previews = {"smooth": ["GPPO1", "RPPO1"],
+                "discontinuities": ["GPPO1", "GPPO3", "RPPO1", "RPPO3"],
+                "offsets": ["GPPO1", "RPPO1"]}
+    for experiment, arguments in previews.items():
+        rows = summary.get(experiment, [])
+        for argument in arguments:
+            e = _compare(rows, argument, "CPPO")
+            if e:
+                lines.append(_evidence_line("future values beat CPPO about ten-fold", experiment,
+                                            e, TEN_FOLD_THRESHOLD))
+    for three, one in (("GPPO3", "GPPO1"), ("RPPO3", "RPPO1")):
+        e = _compare(summary.get("discontinuities", []), three, one)
+        if e:
+            lines.append(_evidence_line("three future values beat one", "discontinuities", e))
+    e = _compare(summary.get("offsets", []), "RPPO1", "GPPO1")
+    if e:
+        lines.append(_evidence_line("residual beats global with offsets", "offsets", e))
+    for experiment, arguments in previews.items():
+        for argument in arguments:
+            e = _compare(summary.get(experiment, []), argument, "PI")
+            if e:
+                lines.append(_evidence_line("PPO with preview beats PI", experiment, e))
+
+    diverged = {key: _divergence_count(results, *key) for key in
+                (("offsets", "GPPO1"), ("offsets", "RPPO1"), ("smooth", "GPPO1"))}
+    if diverged[("offsets", "GPPO1")][1]:
+        counts = ", ".join(f"{a}@{x} {d}/{n}" for (x, a), (d, n) in diverged.items() if n)
+        unstable = diverged[("offsets", "GPPO1")][0] > 0 and all(
+            d == 0 for key, (d, _) in diverged.items() if key != ("offsets", "GPPO1"))
+        lines.append(f"| GPPO1 is unstable with offsets | diverged training runs: {counts} | | | "
+                     f"**{'holds' if unstable else 'does not hold'}** |")
+
+    for experiment in previews:
+        rows = summary.get(experiment, [])
+        pi = _row(rows, "PI")
+        ppo = [r for r in rows if r["controller"] in ["CPPO"] + previews[experiment]]
+        if not pi or not ppo:
+            continue
+        widest = max(ppo, key=_coefficient_of_variation)
+        pi_cv, ppo_cv = _coefficient_of_variation(pi), _coefficient_of_variation(widest)
+        lines.append(f"| PI's spread is large | {experiment}: std/\\|mean\\| over test episodes, "
+                     f"PI {pi_cv:.2f} vs widest PPO row ({widest['controller']}) {ppo_cv:.2f} | | | "
+                     f"**{'holds' if pi_cv > 2 * ppo_cv else 'does not hold'}** |")
+    return "\n".join(lines) + "\n"
