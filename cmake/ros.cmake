@@ -57,8 +57,8 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(ppo_tracking_unit_tests ppo_tracking_core GTest::gtest_main)
   ppo_tracking_target_options(ppo_tracking_unit_tests)
 
-  # The statistics behind docs/results' claim verdicts (scripts/paper_claims.py).
-  add_test(NAME python_result_statistics
+  # The statistics and claim verdicts of docs/results (scripts/test_*.py).
+  add_test(NAME python_result_scripts
            COMMAND /usr/bin/python3 -m unittest discover -s ${PROJECT_SOURCE_DIR}/scripts
                    -p "test_*.py")
 

@@ -64,20 +64,26 @@ def _training_rewards(run_dir):
         return [float(r["training_reward"]) for r in csv.DictReader(f)]
 
 
-def _diverged(rewards, window=20, after=500):
-    """Whether a window-mean of the training rewards after episode `after`
-    fell below the first window's mean, i.e. below the untrained policy."""
+def _divergence_episode(rewards, window=20, after=500):
+    """The last episode of the first window after episode `after` whose mean
+    training reward is below the first window's (the untrained policy's)."""
     if len(rewards) < after + window:
-        return False
+        return None
     start = sum(rewards[:window]) / window
-    return any(sum(rewards[i:i + window]) / window < start
-               for i in range(after, len(rewards) - window + 1))
+    return next((i + window for i in range(after, len(rewards) - window + 1)
+                 if sum(rewards[i:i + window]) / window < start), None)
 
 
-def _divergence_count(results, experiment, argument):
+def _divergences(results, experiment, argument):
+    """(episodes at which runs diverged, number of runs)."""
     runs = sorted(glob.glob(os.path.join(results, experiment, argument, "run_*", "test.json")))
-    flags = [_diverged(_training_rewards(os.path.dirname(p))) for p in runs]
-    return sum(flags), len(flags)
+    episodes = [_divergence_episode(_training_rewards(os.path.dirname(p))) for p in runs]
+    return [e for e in episodes if e is not None], len(runs)
+
+
+def _divergence_text(argument, experiment, episodes, runs):
+    text = f"{argument}@{experiment} {len(episodes)}/{runs}"
+    return text + (f" (from episode {min(episodes)}..{max(episodes)})" if episodes else "")
 
 
 def _coefficient_of_variation(row):
@@ -119,12 +125,13 @@ def claims_section(summary, results):
             if e:
                 lines.append(_evidence_line("PPO with preview beats PI", experiment, e))
 
-    diverged = {key: _divergence_count(results, *key) for key in
+    diverged = {key: _divergences(results, *key) for key in
                 (("offsets", "GPPO1"), ("offsets", "RPPO1"), ("smooth", "GPPO1"))}
     if diverged[("offsets", "GPPO1")][1]:
-        counts = ", ".join(f"{a}@{x} {d}/{n}" for (x, a), (d, n) in diverged.items() if n)
-        unstable = diverged[("offsets", "GPPO1")][0] > 0 and all(
-            d == 0 for key, (d, _) in diverged.items() if key != ("offsets", "GPPO1"))
+        counts = ", ".join(_divergence_text(a, x, episodes, n)
+                           for (x, a), (episodes, n) in diverged.items() if n)
+        unstable = diverged[("offsets", "GPPO1")][0] and not any(
+            episodes for key, (episodes, _) in diverged.items() if key != ("offsets", "GPPO1"))
         lines.append(f"| GPPO1 is unstable with offsets | diverged training runs: {counts} | | | "
                      f"**{'holds' if unstable else 'does not hold'}** |")
 

@@ -1,4 +1,4 @@
-"""Unit tests of result_statistics (run by ctest: python_result_statistics)."""
+"""Unit tests of result_statistics (run by ctest: python_result_scripts)."""
 import itertools
 import math
 import os
