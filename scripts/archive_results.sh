@@ -1,13 +1,15 @@
 #!/usr/bin/env bash
 # Copies the small result files of results/ into docs/results/ so they can be
 # committed (and a later session's sweep resumes from them, see
-# restore_results.sh): per run test.json, curve.csv and config.yaml; run 0's
-# best actor of every row; the PI gains, PI/oracle tables, traces, the
-# generalisation matrix and the robustness study.
+# restore_results.sh): per run test.json, curve.csv and config.yaml; the best
+# actors of the first STUDY_RUNS (5) runs of every row, which the
+# generalisation and robustness studies pool (about 1 MB each, so not all 15);
+# the PI gains, PI/oracle tables, traces and both studies.
 set -eo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 results=${RESULTS:-$root/results}
 archive=$root/docs/results
+study_runs=${STUDY_RUNS:-5}
 
 mkdir -p "$archive/runs" "$archive/policies"
 for e in smooth discontinuities offsets; do
@@ -17,9 +19,11 @@ for e in smooth discontinuities offsets; do
     target="$archive/runs/$e/$(basename "$(dirname "$run")")/$(basename "$run")"
     mkdir -p "$target"
     cp "$run/test.json" "$run/curve.csv" "$run/config.yaml" "$target/"
-  done
-  for best in "$results/$e"/*/run_00/best.weights; do
-    [ -f "$best" ] && cp "$best" "$archive/policies/${e}_$(basename "$(dirname "$(dirname "$best")")").weights"
+    index=$((10#${run##*run_}))
+    argument=$(basename "$(dirname "$run")")
+    if [ "$index" -lt "$study_runs" ] && [ -f "$run/best.weights" ]; then
+      cp "$run/best.weights" "$archive/policies/${e}_${argument}_$(basename "$run").weights"
+    fi
   done
   for f in pi_gains.yaml evaluation.json trace.csv; do
     [ -f "$results/$e/$f" ] && mkdir -p "$archive/runs/$e" && cp "$results/$e/$f" "$archive/runs/$e/"

@@ -3,7 +3,8 @@
 # PI fits, the 11 PPO rows x RUNS runs, PI and oracle rows, tracking traces,
 # the generalisation matrix, the robustness study, then tables and figures
 # in docs/results/. Resumable: finished runs are skipped.
-#   RUNS (15), JOBS (nproc), SHARD (1/1), EPISODES (from config/ppo.yaml)
+#   RUNS (15), JOBS (nproc), SHARD (1/1), EPISODES (from config/ppo.yaml),
+#   STUDY_RUNS (5: runs per row pooled by the generalisation and robustness studies)
 set -eo pipefail
 export PATH=/usr/bin:$PATH
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -31,13 +32,17 @@ episodes=()
   --results "$results" "${episodes[@]}"
 [ "$shard" = "1/1" ] || { echo "shard $shard done; merge results/ and run once more without SHARD"; exit 0; }
 
-# Run 0's best actor of every row of an experiment, as LABEL=FILE (these are
-# the ones archived with the results, so the studies below can be redone
-# from the repository alone).
-policies() {  # experiment [label suffix]
-  local list=()
-  for f in "$results/$1"/*/run_00/best.weights; do
-    [ -f "$f" ] && list+=("$(basename "$(dirname "$(dirname "$f")")")$2=$f")
+# The best actors of every row of an experiment as LABEL=FILE, one label per
+# row: `evaluate` pools a label's runs. The studies use the first
+# STUDY_RUNS (5) runs, the ones archive_results.sh keeps, so they can be
+# redone from the repository alone; the trace shows run 0.
+study_runs=${STUDY_RUNS:-5}
+policies() {  # experiment runs [label suffix]
+  local list=() f run
+  for f in "$results/$1"/*/run_*/best.weights; do
+    run=$(basename "$(dirname "$f")")
+    [ -f "$f" ] && [ "$((10#${run#run_}))" -lt "$2" ] &&
+      list+=("$(basename "$(dirname "$(dirname "$f")")")$3=$f")
   done
   (IFS=,; echo "${list[*]}")
 }
@@ -47,14 +52,14 @@ for e in "${experiments[@]}"; do
   "$bin/evaluate" --experiment "$e" --pi-gains "$results/$e/pi_gains.yaml" \
     --oracle-horizons "$horizons" --output "$results/$e/evaluation.json" >/dev/null
   "$bin/trace" --experiment "$e" --reference 0 --pi-gains "$results/$e/pi_gains.yaml" \
-    --policies "$(policies "$e")" --output "$results/$e/trace.csv" >/dev/null
+    --policies "$(policies "$e" 1)" --output "$results/$e/trace.csv" >/dev/null
 done
 
 # Generalisation: policies trained on each class, scored on every class and
 # on the shipped CSV profile.
 all=()
 for trained in "${experiments[@]}"; do
-  p=$(policies "$trained" "@$trained"); [ -n "$p" ] && all+=("$p")
+  p=$(policies "$trained" "$study_runs" "@$trained"); [ -n "$p" ] && all+=("$p")
 done
 all_policies=$(IFS=,; echo "${all[*]}")
 for tested in "${experiments[@]}" "$root/config/experiments/recorded_profile.yaml"; do
@@ -67,9 +72,9 @@ done
 # Robustness: everything trained nominal, scored on disturbed plants.
 for e in "${experiments[@]}"; do
   "$bin/evaluate" --experiment "$e" --pi-gains "$results/$e/pi_gains.yaml" \
-    --oracle-horizons 1,3 --policies "$(policies "$e")" \
+    --oracle-horizons 1,3 --policies "$(policies "$e" "$study_runs")" \
     --robustness "$root/config/robustness.yaml" --output "$results/robustness/$e.json" >/dev/null
 done
 
-RESULTS="$results" "$root/scripts/archive_results.sh"
+RESULTS="$results" STUDY_RUNS="$study_runs" "$root/scripts/archive_results.sh"
 /usr/bin/python3 "$root/scripts/summarize_results.py" --results "$results" --output "$root/docs/results"

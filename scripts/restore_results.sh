@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The inverse of archive_results.sh: seeds results/ with the archived runs
-# (their test.json marks them finished, so the sweep skips them) and run 0's
-# best actors, without overwriting anything already in results/.
+# (their test.json marks them finished, so the sweep skips them) and the
+# archived best actors, without overwriting anything already in results/.
 set -eo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 results=${RESULTS:-$root/results}
@@ -11,8 +11,9 @@ mkdir -p "$results"
 cp -rn "$archive/runs/." "$results/"
 for weights in "$archive/policies"/*.weights; do
   [ -f "$weights" ] || continue
-  name=$(basename "$weights" .weights)
-  target="$results/${name%%_*}/${name#*_}/run_00/best.weights"
+  name=$(basename "$weights" .weights)  # <experiment>_<ARGUMENT>_run_NN
+  experiment=${name%%_*} rest=${name#*_}
+  target="$results/$experiment/${rest%%_run_*}/run_${rest##*_run_}/best.weights"
   [ -f "$target" ] || { mkdir -p "$(dirname "$target")"; cp "$weights" "$target"; }
 done
 echo "restored $(find "$results" -name test.json | wc -l) finished runs into $results"

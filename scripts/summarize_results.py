@@ -231,23 +231,26 @@ class Matrix:
 
     def __init__(self, title, name):
         self.title, self.name, self.cells, self.rows, self.columns = title, name, {}, [], []
+        self.runs = {}
 
-    def add(self, row, column, mean, std):
+    def add(self, row, column, mean, std, runs):
         if row not in self.rows:
             self.rows.append(row)
+            self.runs[row] = runs
         if column not in self.columns:
             self.columns.append(column)
         self.cells[(row, column)] = (mean, std)
 
     def markdown(self, figure):
         lines = [f"### {self.title}", "", f"![]({os.path.basename(figure)})", "",
-                 "| | " + " | ".join(self.columns) + " |", "|---|" + "---:|" * len(self.columns)]
+                 "| | runs | " + " | ".join(self.columns) + " |",
+                 "|---|---:|" + "---:|" * len(self.columns)]
         for row in self.rows:
             values = []
             for column in self.columns:
                 cell = self.cells.get((row, column))
                 values.append(f"{cell[0]:.4g} ({cell[1]:.3g})" if cell else "")
-            lines.append(f"| {row} | " + " | ".join(values) + " |")
+            lines.append(f"| {row} | {self.runs[row]} | " + " | ".join(values) + " |")
         return "\n".join(lines) + "\n"
 
     def heatmap(self, out_dir):
@@ -276,11 +279,12 @@ def generalisation_matrix(results):
     if not files:
         return []
     table = Matrix("Generalisation: mean (std) episodic reward of controllers trained on one "
-                   "class (label@class) on the test references of every class", "generalisation")
+                   "class (label@class) on the test references of every class (runs pooled)",
+                   "generalisation")
     for path in files:
         tested = os.path.splitext(os.path.basename(path))[0]
         for row in read_rows(path):
-            table.add(row["controller"], tested, row["mean"], row["std"])
+            table.add(row["controller"], tested, row["mean"], row["std"], row["runs"])
     return [table]
 
 
@@ -289,11 +293,11 @@ def robustness_matrices(results):
     for path in sorted(glob.glob(os.path.join(results, "robustness", "*.json"))):
         experiment = os.path.splitext(os.path.basename(path))[0]
         table = Matrix(f"Robustness on {experiment}: mean (std) episodic reward, "
-                       "controllers designed/trained on the nominal plant",
+                       "controllers designed/trained on the nominal plant (runs pooled)",
                        f"{experiment}_robustness")
         for row in read_rows(path):
             controller, scenario = row["controller"].split(" @ ", 1)
-            table.add(controller, scenario, row["mean"], row["std"])
+            table.add(controller, scenario, row["mean"], row["std"], row["runs"])
         tables.append(table)
     return tables
 
