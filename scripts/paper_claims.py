@@ -25,7 +25,7 @@ def _compare(rows, better, worse):
     if not a or not b:
         return None
     mean_a, mean_b = mean_std(a["rewards"])[0], mean_std(b["rewards"])[0]
-    deterministic = b["controller"].startswith(("PI", "oracle"))
+    deterministic = b["deterministic"]
     if deterministic:
         wins = sum(m > mean_b for m in a["run_means"])
         p = float("nan")
@@ -92,7 +92,8 @@ def _coefficient_of_variation(row):
 
 
 def claims_section(summary, results):
-    """summary: experiment -> rows ({controller, runs, rewards, run_means})."""
+    """summary: experiment -> rows ({controller, runs, rewards, run_means,
+    deterministic}); deterministic rows (PI, oracle) have one value per episode."""
     lines = ["### The paper's claims, checked", "",
              f"Criteria: a row beats another when its mean is higher and the per-run means "
              f"separate (one-sided exact Mann-Whitney on run means, p < {SIGNIFICANCE}; against "

@@ -57,6 +57,27 @@ def argument_rank(name):
     return (ORDER.index(name) if name in ORDER else len(ORDER), name)
 
 
+class ResultFileError(Exception):
+    """A result file that is missing, not JSON, or lacks a key; names the file."""
+
+
+def read_json(path, *keys):
+    """The JSON object in `path`, which must hold every key in `keys`."""
+    try:
+        with open(path) as f:
+            content = json.load(f)
+    except (OSError, ValueError) as error:
+        raise ResultFileError(f"{path}: {error}") from error
+    missing = [k for k in keys if not isinstance(content, dict) or k not in content]
+    if missing:
+        raise ResultFileError(f"{path}: missing key(s) {', '.join(missing)}")
+    return content
+
+
+def read_rows(path):
+    return read_json(path, "rows")["rows"]
+
+
 def ppo_rows(experiment_dir):
     rows = []
     for argument_dir in sorted(glob.glob(os.path.join(experiment_dir, "*", "")),
@@ -66,12 +87,11 @@ def ppo_rows(experiment_dir):
             continue
         rewards, run_means = [], []
         for path in runs:
-            with open(path) as f:
-                test = json.load(f)
+            test = read_json(path, "test_rewards", "test_mean")
             rewards += test["test_rewards"]
             run_means.append(test["test_mean"])
         rows.append({"controller": os.path.basename(argument_dir.rstrip("/")), "runs": len(runs),
-                     "rewards": rewards, "run_means": run_means})
+                     "rewards": rewards, "run_means": run_means, "deterministic": False})
     return rows
 
 
@@ -79,10 +99,8 @@ def reference_rows(experiment_dir):
     path = os.path.join(experiment_dir, "evaluation.json")
     if not os.path.exists(path):
         return []
-    with open(path) as f:
-        table = json.load(f)
     return [{"controller": r["controller"], "runs": 1, "rewards": r["episodic_rewards"],
-             "run_means": [r["mean"]]} for r in table["rows"]]
+             "run_means": [r["mean"]], "deterministic": True} for r in read_rows(path)]
 
 
 def table(experiment, rows):
@@ -221,11 +239,6 @@ def plot_rewards(experiment, rows, out_dir):
     return out
 
 
-def read_rows(path):
-    with open(path) as f:
-        return json.load(f)["rows"]
-
-
 class Matrix:
     """A controller x column table of (mean, std) cells, as markdown and heatmap."""
 
@@ -318,10 +331,10 @@ def main():
             continue
         sections.append(table(experiment, rows))
         rows_by_experiment[experiment] = rows
-        summary[experiment] = [{"controller": r["controller"], "runs": r["runs"],
-                                "mean": mean_std(r["rewards"])[0], "std": mean_std(r["rewards"])[1],
-                                "std_of_run_means": sample_std(r["run_means"]),
-                                "run_means": r["run_means"]} for r in rows]
+        summary[experiment] = [dict(zip(("mean", "std"), mean_std(r["rewards"])),
+                                    controller=r["controller"], runs=r["runs"],
+                                    std_of_run_means=sample_std(r["run_means"]),
+                                    run_means=r["run_means"]) for r in rows]
         for figure in (plot_training(experiment, experiment_dir, args.output),
                        plot_trace(experiment, experiment_dir, args.output),
                        plot_rewards(experiment, rows, args.output)):
@@ -343,4 +356,8 @@ def main():
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    try:
+        sys.exit(main())
+    except (ResultFileError, KeyError) as error:
+        print(f"summarize_results: error: {error}", file=sys.stderr)
+        sys.exit(1)

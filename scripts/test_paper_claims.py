@@ -11,7 +11,7 @@ import paper_claims as claims  # noqa: E402
 def row(controller, run_means, per_run=2):
     rewards = [m for m in run_means for _ in range(per_run)]
     return {"controller": controller, "runs": len(run_means), "rewards": rewards,
-            "run_means": run_means}
+            "run_means": run_means, "deterministic": controller == "PI"}
 
 
 class DivergenceTest(unittest.TestCase):
