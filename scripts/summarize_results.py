@@ -74,8 +74,14 @@ def read_json(path, *keys):
     return content
 
 
-def read_rows(path):
-    return read_json(path, "rows")["rows"]
+def read_rows(path, *keys):
+    """The rows of an evaluate/study table in `path`; every row must hold `keys`."""
+    rows = read_json(path, "rows")["rows"]
+    for index, row in enumerate(rows):
+        missing = [k for k in keys if not isinstance(row, dict) or k not in row]
+        if missing:
+            raise ResultFileError(f"{path}: rows[{index}]: missing key(s) {', '.join(missing)}")
+    return rows
 
 
 def ppo_rows(experiment_dir):
@@ -100,7 +106,7 @@ def reference_rows(experiment_dir):
     if not os.path.exists(path):
         return []
     return [{"controller": r["controller"], "runs": 1, "rewards": r["episodic_rewards"],
-             "run_means": [r["mean"]], "deterministic": True} for r in read_rows(path)]
+             "run_means": [r["mean"]], "deterministic": True} for r in read_rows(path, "controller", "episodic_rewards", "mean")]
 
 
 def table(experiment, rows):
@@ -296,7 +302,7 @@ def generalisation_matrix(results):
                    "generalisation")
     for path in files:
         tested = os.path.splitext(os.path.basename(path))[0]
-        for row in read_rows(path):
+        for row in read_rows(path, "controller", "mean", "std", "runs"):
             table.add(row["controller"], tested, row["mean"], row["std"], row["runs"])
     return [table]
 
@@ -308,7 +314,7 @@ def robustness_matrices(results):
         table = Matrix(f"Robustness on {experiment}: mean (std) episodic reward, "
                        "controllers designed/trained on the nominal plant (runs pooled)",
                        f"{experiment}_robustness")
-        for row in read_rows(path):
+        for row in read_rows(path, "controller", "mean", "std", "runs"):
             controller, scenario = row["controller"].split(" @ ", 1)
             table.add(controller, scenario, row["mean"], row["std"], row["runs"])
         tables.append(table)
@@ -358,6 +364,6 @@ def main():
 if __name__ == "__main__":
     try:
         sys.exit(main())
-    except (ResultFileError, KeyError) as error:
+    except ResultFileError as error:
         print(f"summarize_results: error: {error}", file=sys.stderr)
         sys.exit(1)
