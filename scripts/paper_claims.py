@@ -35,15 +35,17 @@ def _compare(rows, better, worse):
         runs = f"{a['runs']} vs {b['runs']} runs, one-sided Mann-Whitney p = {p:.2g}"
     return {"better": better, "worse": worse, "mean_better": mean_a, "mean_worse": mean_b,
             "fold": mean_b / mean_a if mean_a != 0 else float("inf"), "p": p,
+            "deterministic": deterministic,
             "all_runs_better": deterministic and wins == len(a["run_means"]), "runs": runs}
 
 
 def _verdict(evidence, fold_threshold=None):
     if evidence["mean_better"] <= evidence["mean_worse"]:
         return "does not hold"
-    significant = evidence["all_runs_better"] or evidence["p"] < SIGNIFICANCE
-    if not significant:
-        return "same direction, not yet significant"
+    if evidence["deterministic"] and not evidence["all_runs_better"]:
+        return "better on average, not in every run"
+    if not evidence["deterministic"] and not evidence["p"] < SIGNIFICANCE:
+        return "same direction, not significant"
     if fold_threshold and evidence["fold"] < fold_threshold:
         return f"holds, but only {evidence['fold']:.2g}-fold"
     return "holds"

@@ -45,7 +45,7 @@ class VerdictTest(unittest.TestCase):
 
     def test_too_few_runs_are_not_significant(self):
         text = self.section({"smooth": [row("CPPO", [-0.1]), row("GPPO1", [-0.001])]})
-        self.assertIn("not yet significant",
+        self.assertIn("same direction, not significant",
                       self.line(text, "future values beat CPPO about ten-fold", "smooth: GPPO1"))
 
     def test_a_worse_row_does_not_hold(self):
@@ -58,8 +58,8 @@ class VerdictTest(unittest.TestCase):
         text = self.section({"offsets": [row("GPPO1", [-0.05, -0.12]), row("PI", [-0.1])]})
         self.assertIn("1/2 runs better than PI", self.line(text, "PPO with preview beats PI",
                                                            "offsets: GPPO1"))
-        self.assertIn("not yet significant", self.line(text, "PPO with preview beats PI",
-                                                       "offsets: GPPO1"))
+        self.assertIn("better on average, not in every run",
+                      self.line(text, "PPO with preview beats PI", "offsets: GPPO1"))
 
 
 if __name__ == "__main__":
