@@ -42,9 +42,10 @@ def _compare(rows, better, worse):
 def _verdict(evidence, fold_threshold=None):
     if evidence["mean_better"] <= evidence["mean_worse"]:
         return "does not hold"
-    if evidence["deterministic"] and not evidence["all_runs_better"]:
-        return "better on average, not in every run"
-    if not evidence["deterministic"] and not evidence["p"] < SIGNIFICANCE:
+    if evidence["deterministic"]:
+        if not evidence["all_runs_better"]:
+            return "better on average, not in every run"
+    elif not evidence["p"] < SIGNIFICANCE:
         return "same direction, not significant"
     if fold_threshold and evidence["fold"] < fold_threshold:
         return f"holds, but only {evidence['fold']:.2g}-fold"

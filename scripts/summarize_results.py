@@ -3,8 +3,10 @@
 
 Reads results/<experiment>/<ARGUMENT>/run_*/{test.json,curve.csv} and
 results/<experiment>/evaluation.json (PI and oracle rows, from `evaluate`),
-results/<experiment>/trace.csv (from `trace`), and writes per experiment
-summary.md and summary.json, plus PNG figures, into the output folder.
+results/<experiment>/trace.csv (from `trace`) and the study tables in
+results/{generalisation,robustness}/, and writes tables.md and tables.json
+(every experiment, the claims and the studies) plus PNG figures into the
+output folder. A bad result file stops it with an error naming file and field.
 """
 import argparse
 import csv
@@ -21,6 +23,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 from paper_claims import claims_section  # noqa: E402
+from result_files import ResultFileError, read_json, read_rows  # noqa: E402
 from result_statistics import mean_std, sample_std  # noqa: E402
 
 PAPER = {
@@ -57,33 +60,6 @@ def argument_rank(name):
     return (ORDER.index(name) if name in ORDER else len(ORDER), name)
 
 
-class ResultFileError(Exception):
-    """A result file that is missing, not JSON, or lacks a key; names the file."""
-
-
-def read_json(path, *keys):
-    """The JSON object in `path`, which must hold every key in `keys`."""
-    try:
-        with open(path) as f:
-            content = json.load(f)
-    except (OSError, ValueError) as error:
-        raise ResultFileError(f"{path}: {error}") from error
-    missing = [k for k in keys if not isinstance(content, dict) or k not in content]
-    if missing:
-        raise ResultFileError(f"{path}: missing key(s) {', '.join(missing)}")
-    return content
-
-
-def read_rows(path, *keys):
-    """The rows of an evaluate/study table in `path`; every row must hold `keys`."""
-    rows = read_json(path, "rows")["rows"]
-    for index, row in enumerate(rows):
-        missing = [k for k in keys if not isinstance(row, dict) or k not in row]
-        if missing:
-            raise ResultFileError(f"{path}: rows[{index}]: missing key(s) {', '.join(missing)}")
-    return rows
-
-
 def ppo_rows(experiment_dir):
     rows = []
     for argument_dir in sorted(glob.glob(os.path.join(experiment_dir, "*", "")),
@@ -105,8 +81,9 @@ def reference_rows(experiment_dir):
     path = os.path.join(experiment_dir, "evaluation.json")
     if not os.path.exists(path):
         return []
+    rows = read_rows(path, "controller", "episodic_rewards", "mean")
     return [{"controller": r["controller"], "runs": 1, "rewards": r["episodic_rewards"],
-             "run_means": [r["mean"]], "deterministic": True} for r in read_rows(path, "controller", "episodic_rewards", "mean")]
+             "run_means": [r["mean"]], "deterministic": True} for r in rows]
 
 
 def table(experiment, rows):
