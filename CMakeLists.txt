@@ -1,5 +1,10 @@
 cmake_minimum_required(VERSION 3.16)
 project(ppo_tracking CXX)
+# scripts/ holds the source tree's workflows (set-up, build, the sweep and
+# its archive), which build and read a workspace beside the clone: nothing
+# of them runs from an install. What a user runs installed is installed
+# (cmake/install.cmake).
+#catkin_lint: ignore uninstalled_script
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -13,8 +18,13 @@ option(PPO_TRACKING_CORE_ONLY "Build the ROS-agnostic core, its tools and unit t
 option(PPO_TRACKING_NATIVE "Optimise for this machine's CPU (-march=native)" ON)
 option(PPO_TRACKING_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
+if(NOT PPO_TRACKING_CORE_ONLY)
+  # catkin first: catkin_package() must precede every target.
+  include(cmake/ros_package.cmake)
+endif()
 include(cmake/compile_options.cmake)
 include(cmake/core.cmake)
+include(cmake/tools.cmake)
 
 if(PPO_TRACKING_CORE_ONLY)
   enable_testing()
@@ -22,10 +32,14 @@ if(PPO_TRACKING_CORE_ONLY)
   include(cmake/unit_tests.cmake)
   add_executable(ppo_tracking_unit_tests ${PPO_TRACKING_UNIT_TEST_SOURCES})
   target_link_libraries(ppo_tracking_unit_tests ppo_tracking_core GTest::gtest_main)
-  ppo_tracking_target_options(ppo_tracking_unit_tests)
+  ppo_tracking_unit_test_options(ppo_tracking_unit_tests)
   include(GoogleTest)
   gtest_discover_tests(ppo_tracking_unit_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
                        DISCOVERY_TIMEOUT 60)
 else()
-  include(cmake/ros.cmake)
+  include(cmake/ros_nodes.cmake)
+  include(cmake/install.cmake)
+  if(CATKIN_ENABLE_TESTING)
+    include(cmake/ros_tests.cmake)
+  endif()
 endif()

@@ -1,7 +1,7 @@
 <?xml version="1.0"?>
-<package format="2">
+<package format="3">
   <name>ppo_tracking</name>
-  <version>0.1.0</version>
+  <version>0.2.0</version>
   <description>
     Controller-in-the-loop simulation of clutch drive-train tracking control with PPO agents
     that see future reference values (Mayer et al.), a Ceres-fitted PI baseline and a
@@ -13,14 +13,27 @@
   <buildtool_depend>catkin</buildtool_depend>
 
   <build_depend>message_generation</build_depend>
+  <build_export_depend>message_runtime</build_export_depend>
+  <exec_depend>message_runtime</exec_depend>
   <depend>roscpp</depend>
   <depend>roslib</depend>
   <depend>std_msgs</depend>
   <depend>rosgraph_msgs</depend>
   <depend>eigen</depend>
-  <depend>ceres-solver</depend>
-  <exec_depend>message_runtime</exec_depend>
+  <depend>libceres-dev</depend>
+  <depend>yaml-cpp</depend>
+  <depend>nlohmann-json-dev</depend>
+  <build_depend>libcli11-dev</build_depend>
+
+  <exec_depend>roslaunch</exec_depend>
   <exec_depend>rosbag</exec_depend>
+  <exec_depend>python3</exec_depend>
+  <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-matplotlib</exec_depend>
+  <exec_depend>python3-yaml</exec_depend>
+
+  <test_depend>roslaunch</test_depend>
   <test_depend>rostest</test_depend>
+  <test_depend>rosunit</test_depend>
   <test_depend>gtest</test_depend>
 </package>

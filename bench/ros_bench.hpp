@@ -23,9 +23,9 @@
 #include "ppo_tracking/LoadPolicy.h"
 #include "ppo_tracking/ShaftSpeeds.h"
 #include "ppo_tracking/experiment.hpp"
-#include "ppo_tracking/ros/episode_client.hpp"
-#include "ppo_tracking/ros/experiment_library.hpp"
-#include "ppo_tracking/ros/parameter_reader.hpp"
+#include "ppo_tracking/nodes/episode_client.hpp"
+#include "ppo_tracking/nodes/experiment_library.hpp"
+#include "ppo_tracking/nodes/parameter_reader.hpp"
 #include "ppo_tracking/training/ppo_config.hpp"
 #include "ppo_tracking/training/training_run.hpp"
 

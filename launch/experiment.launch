@@ -19,11 +19,12 @@
   <arg name="run" default="0" doc="training run r (mode train; its best actor is the default weights)"/>
   <arg name="ppo_config" default="$(find ppo_tracking)/config/ppo.yaml" doc="PPO hyper-parameters and protocol"/>
   <arg name="record" default="false" doc="rosbag record -a to bag"/>
-  <arg name="gains_file" default="$(find ppo_tracking)/results/pi_gains/$(arg experiment).yaml"
+  <arg name="results_root" default="$(eval optenv('ROS_HOME', env('HOME') + '/.ros') + '/ppo_tracking')"
+       doc="results folder (created when missing); default $ROS_HOME/ppo_tracking, ROS_HOME defaulting to ~/.ros"/>
+  <arg name="results" default="$(arg results_root)/$(arg experiment)"/>
+  <arg name="gains_file" default="$(arg results)/pi_gains.yaml"
        doc="PI gains of fit_pi_gains (controller:=pi)"/>
   <arg name="fit_if_missing" default="true" doc="fit the PI gains when gains_file is missing"/>
-  <arg name="results_root" default="$(find ppo_tracking)/results"/>
-  <arg name="results" default="$(arg results_root)/$(arg experiment)"/>
   <!-- The argument layout of the PPO controllers, and the weights they
        evaluate (in mode train the trainer sends them). -->
   <arg name="argument"

@@ -15,6 +15,7 @@ episodes=${EPISODES:-200}
 results=results/main
 
 "$root/scripts/install_dependencies.sh"
+mkdir -p "$root/build"
 "$root/scripts/build.sh" -j"$(nproc)" >"$root/build/build.log" 2>&1 ||
   { tail -50 "$root/build/build.log"; exit 1; }
 bin="$root/build/.ws/devel/lib/ppo_tracking"
@@ -27,7 +28,8 @@ source "$root/build/.ws/devel/setup.bash"
 kind=$(echo "${argument:0:1}ppo" | tr '[:upper:]' '[:lower:]')
 roslaunch ppo_tracking experiment.launch experiment:="$experiment" controller:="$kind" \
   horizon:="${argument:4}" mode:=train episodes:="$episodes" results_root:="$root/$results" 2>&1 |
-  grep --line-buffered -E "training|episode [0-9]+/|best actor|wrote|ERROR|FATAL" || true
+  grep --line-buffered -E "training|episode [0-9]+/|best actor|wrote|ERROR|FATAL" |
+  sed -u 's/\x1b\[[0-9;]*m//g' || true   # rosconsole colours every line, even into a pipe
 [ -f "$results/$experiment/$argument/run_00/test.json" ] ||
   { echo "run_main: training through the graph did not finish"; exit 1; }
 echo "== scoring PI, the oracle and $argument on the test references"

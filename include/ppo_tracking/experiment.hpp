@@ -5,11 +5,11 @@
 #include <string>
 #include <vector>
 
-#include "ppo_tracking/argument.hpp"
-#include "ppo_tracking/drive_train.hpp"
-#include "ppo_tracking/plant_disturbance.hpp"
-#include "ppo_tracking/reference.hpp"
-#include "ppo_tracking/tracking_environment.hpp"
+#include "ppo_tracking/control/argument.hpp"
+#include "ppo_tracking/plant/drive_train.hpp"
+#include "ppo_tracking/plant/plant_disturbance.hpp"
+#include "ppo_tracking/plant/tracking_environment.hpp"
+#include "ppo_tracking/reference/reference.hpp"
 
 namespace ppo_tracking {
 

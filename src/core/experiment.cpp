@@ -3,7 +3,7 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "ppo_tracking/config_section.hpp"
+#include "ppo_tracking/io/config_section.hpp"
 
 namespace ppo_tracking {
 

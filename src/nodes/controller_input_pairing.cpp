@@ -1,4 +1,4 @@
-#include "ppo_tracking/ros/controller_input_pairing.hpp"
+#include "ppo_tracking/nodes/controller_input_pairing.hpp"
 
 #include <ros/console.h>
 

@@ -1,11 +1,11 @@
-#include "ppo_tracking/ros/controller_loop.hpp"
+#include "ppo_tracking/nodes/controller_loop.hpp"
 
 #include <ros/console.h>
 #include <ros/transport_hints.h>
 
 #include <chrono>
 
-#include "ppo_tracking/ros/peer_connections.hpp"
+#include "ppo_tracking/nodes/peer_connections.hpp"
 
 namespace ppo_tracking::nodes {
 

@@ -1,4 +1,4 @@
-#include "ppo_tracking/ros/episode_client.hpp"
+#include "ppo_tracking/nodes/episode_client.hpp"
 
 #include <ros/service.h>
 #include <ros/transport_hints.h>
@@ -7,7 +7,7 @@
 #include <numeric>
 
 #include "ppo_tracking/ResetEpisode.h"
-#include "ppo_tracking/ros/peer_connections.hpp"
+#include "ppo_tracking/nodes/peer_connections.hpp"
 
 namespace ppo_tracking::nodes {
 

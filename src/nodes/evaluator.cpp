@@ -1,9 +1,9 @@
-#include "ppo_tracking/ros/evaluator.hpp"
+#include "ppo_tracking/nodes/evaluator.hpp"
 
 #include <ros/console.h>
 
-#include "ppo_tracking/atomic_file.hpp"
-#include "ppo_tracking/evaluation.hpp"
+#include "ppo_tracking/control/evaluation.hpp"
+#include "ppo_tracking/io/atomic_file.hpp"
 
 namespace ppo_tracking::nodes {
 

@@ -1,5 +1,5 @@
-#include "ppo_tracking/ros/evaluator.hpp"
-#include "ppo_tracking/ros/node_main.hpp"
+#include "ppo_tracking/nodes/evaluator.hpp"
+#include "ppo_tracking/nodes/node_main.hpp"
 
 int main(int argc, char** argv) {
   using ppo_tracking::nodes::EvaluatorNode;

@@ -1,4 +1,4 @@
-#include "ppo_tracking/ros/experiment_library.hpp"
+#include "ppo_tracking/nodes/experiment_library.hpp"
 
 #include <stdexcept>
 

@@ -1,4 +1,4 @@
-#include "ppo_tracking/ros/input_statistics.hpp"
+#include "ppo_tracking/nodes/input_statistics.hpp"
 
 #include <ros/console.h>
 

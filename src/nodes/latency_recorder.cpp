@@ -1,4 +1,4 @@
-#include "ppo_tracking/ros/latency_recorder.hpp"
+#include "ppo_tracking/nodes/latency_recorder.hpp"
 
 #include <algorithm>
 #include <numeric>

@@ -1,6 +1,6 @@
-#include "ppo_tracking/ros/oracle.hpp"
+#include "ppo_tracking/nodes/oracle.hpp"
 
-#include "ppo_tracking/ros/experiment_library.hpp"
+#include "ppo_tracking/nodes/experiment_library.hpp"
 
 namespace ppo_tracking::nodes {
 

@@ -1,4 +1,4 @@
-#include "ppo_tracking/ros/parameter_reader.hpp"
+#include "ppo_tracking/nodes/parameter_reader.hpp"
 
 #include <ros/package.h>
 

@@ -1,4 +1,4 @@
-#include "ppo_tracking/ros/peer_connections.hpp"
+#include "ppo_tracking/nodes/peer_connections.hpp"
 
 #include <ros/init.h>
 

@@ -1,12 +1,12 @@
-#include "ppo_tracking/ros/pi_controller.hpp"
+#include "ppo_tracking/nodes/pi_controller.hpp"
 
 #include <ros/console.h>
 
 #include <cmath>
 #include <filesystem>
 
-#include "ppo_tracking/pi_gain_fit.hpp"
-#include "ppo_tracking/ros/experiment_library.hpp"
+#include "ppo_tracking/control/pi_gain_fit.hpp"
+#include "ppo_tracking/nodes/experiment_library.hpp"
 
 namespace ppo_tracking::nodes {
 

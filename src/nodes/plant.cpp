@@ -1,4 +1,4 @@
-#include "ppo_tracking/ros/plant.hpp"
+#include "ppo_tracking/nodes/plant.hpp"
 
 #include <ros/console.h>
 #include <ros/transport_hints.h>
@@ -8,7 +8,7 @@
 #include <sstream>
 
 #include "ppo_tracking/ShaftSpeeds.h"
-#include "ppo_tracking/ros/peer_connections.hpp"
+#include "ppo_tracking/nodes/peer_connections.hpp"
 
 namespace ppo_tracking::nodes {
 

@@ -1,4 +1,4 @@
-#include "ppo_tracking/ros/policy_messages.hpp"
+#include "ppo_tracking/nodes/policy_messages.hpp"
 
 #include <algorithm>
 

@@ -1,10 +1,10 @@
-#include "ppo_tracking/ros/ppo_policy.hpp"
+#include "ppo_tracking/nodes/ppo_policy.hpp"
 
 #include <ros/console.h>
 
 #include <stdexcept>
 
-#include "ppo_tracking/ros/policy_messages.hpp"
+#include "ppo_tracking/nodes/policy_messages.hpp"
 
 namespace ppo_tracking::nodes {
 

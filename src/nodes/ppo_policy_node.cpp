@@ -1,5 +1,5 @@
-#include "ppo_tracking/ros/node_main.hpp"
-#include "ppo_tracking/ros/ppo_policy.hpp"
+#include "ppo_tracking/nodes/node_main.hpp"
+#include "ppo_tracking/nodes/ppo_policy.hpp"
 
 int main(int argc, char** argv) {
   return ppo_tracking::nodes::spinNode<ppo_tracking::nodes::PpoPolicyNode>(argc, argv,

@@ -1,9 +1,9 @@
-#include "ppo_tracking/ros/reference.hpp"
+#include "ppo_tracking/nodes/reference.hpp"
 
 #include <ros/transport_hints.h>
 
 #include "ppo_tracking/ReferenceHorizon.h"
-#include "ppo_tracking/ros/peer_connections.hpp"
+#include "ppo_tracking/nodes/peer_connections.hpp"
 
 namespace ppo_tracking::nodes {
 

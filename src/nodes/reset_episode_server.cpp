@@ -1,6 +1,6 @@
-#include "ppo_tracking/ros/reset_episode_server.hpp"
+#include "ppo_tracking/nodes/reset_episode_server.hpp"
 
-#include "ppo_tracking/config_section.hpp"
+#include "ppo_tracking/io/config_section.hpp"
 
 namespace ppo_tracking::nodes {
 

@@ -1,4 +1,4 @@
-#include "ppo_tracking/ros/trainer.hpp"
+#include "ppo_tracking/nodes/trainer.hpp"
 
 #include <ros/console.h>
 
@@ -6,10 +6,10 @@
 #include <stdexcept>
 
 #include "ppo_tracking/SetPolicy.h"
-#include "ppo_tracking/evaluation.hpp"
-#include "ppo_tracking/ros/experiment_library.hpp"
-#include "ppo_tracking/ros/peer_connections.hpp"
-#include "ppo_tracking/ros/policy_messages.hpp"
+#include "ppo_tracking/control/evaluation.hpp"
+#include "ppo_tracking/nodes/experiment_library.hpp"
+#include "ppo_tracking/nodes/peer_connections.hpp"
+#include "ppo_tracking/nodes/policy_messages.hpp"
 #include "ppo_tracking/training/run_files.hpp"
 
 namespace ppo_tracking::nodes {

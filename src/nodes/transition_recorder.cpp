@@ -1,10 +1,10 @@
-#include "ppo_tracking/ros/transition_recorder.hpp"
+#include "ppo_tracking/nodes/transition_recorder.hpp"
 
 #include <ros/console.h>
 
-#include "ppo_tracking/ros/controller_loop.hpp"
-#include "ppo_tracking/ros/peer_connections.hpp"
-#include "ppo_tracking/ros/policy_messages.hpp"
+#include "ppo_tracking/nodes/controller_loop.hpp"
+#include "ppo_tracking/nodes/peer_connections.hpp"
+#include "ppo_tracking/nodes/policy_messages.hpp"
 
 namespace ppo_tracking::nodes {
 

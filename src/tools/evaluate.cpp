@@ -7,11 +7,11 @@
 #include <iostream>
 #include <memory>
 
-#include "ppo_tracking/atomic_file.hpp"
-#include "ppo_tracking/command_line.hpp"
-#include "ppo_tracking/controller_set.hpp"
-#include "ppo_tracking/evaluation.hpp"
-#include "ppo_tracking/plant_disturbance.hpp"
+#include "ppo_tracking/control/controller_set.hpp"
+#include "ppo_tracking/control/evaluation.hpp"
+#include "ppo_tracking/io/atomic_file.hpp"
+#include "ppo_tracking/plant/plant_disturbance.hpp"
+#include "support/command_line.hpp"
 
 using namespace ppo_tracking;
 
@@ -20,7 +20,8 @@ int main(int argc, char** argv) {
     CommandLine cli("evaluate",
                     "Scores PI, the preview oracle and saved PPO policies on the test references.");
     cli.option("experiment", "smooth", "experiment name or YAML path (its test references)")
-        .option("config-dir", defaultConfigDir(), "folder with plant.yaml and experiments/")
+        .option("config-dir", "",
+                "folder with plant.yaml and experiments/ (default: the package's config)")
         .option("pi-gains", "", "PI gains YAML from fit_pi_gains (no PI row when empty)")
         .option("oracle-horizons", "1", "comma-separated preview horizons N of the oracle rows")
         .option(
@@ -31,7 +32,7 @@ int main(int argc, char** argv) {
                 "JSON file for the table (default: results/<experiment>/evaluation.json)");
     if (!cli.parse(argc, argv)) return 0;
 
-    const Experiment experiment = Experiment::load(cli.text("config-dir"), cli.text("experiment"));
+    const Experiment experiment = Experiment::load(cli.configDir(), cli.text("experiment"));
     const std::vector<Reference> tests = experiment.testReferences();
 
     std::vector<int> horizons;

@@ -2,8 +2,8 @@
 #include <cstdio>
 #include <iostream>
 
-#include "ppo_tracking/command_line.hpp"
-#include "ppo_tracking/pi_gain_fit.hpp"
+#include "ppo_tracking/control/pi_gain_fit.hpp"
+#include "support/command_line.hpp"
 
 using namespace ppo_tracking;
 
@@ -13,14 +13,14 @@ int main(int argc, char** argv) {
                     "Grid search over (K_P, K_I), then Ceres LBFGS, minimising the mean cost over "
                     "the experiment's training references.");
     cli.option("experiment", "smooth", "experiment name or YAML path")
-        .option("config-dir", defaultConfigDir(),
-                "folder with plant.yaml, pi_fit.yaml, experiments/")
+        .option("config-dir", "",
+                "folder with plant.yaml, pi_fit.yaml, experiments/ (default: the package's config)")
         .option("output", "", "gains YAML to write (default: results/pi_gains/<experiment>.yaml)")
         .flag("quiet", "print the result only, not Ceres' full report");
     if (!cli.parse(argc, argv)) return 0;
 
-    const Experiment experiment = Experiment::load(cli.text("config-dir"), cli.text("experiment"));
-    const PiFitConfig config = loadPiFitConfig(cli.text("config-dir") + "/pi_fit.yaml");
+    const Experiment experiment = Experiment::load(cli.configDir(), cli.text("experiment"));
+    const PiFitConfig config = loadPiFitConfig(cli.configDir() + "/pi_fit.yaml");
     const PiGainFit fit(experiment, config);
     std::printf("fit_pi_gains: experiment %s, %d training references, grid %dx%d\n",
                 experiment.name().c_str(), experiment.config().training_references,

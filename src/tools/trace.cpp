@@ -3,10 +3,10 @@
 #include <cstdio>
 #include <sstream>
 
-#include "ppo_tracking/atomic_file.hpp"
-#include "ppo_tracking/command_line.hpp"
-#include "ppo_tracking/controller_set.hpp"
-#include "ppo_tracking/episode_runner.hpp"
+#include "ppo_tracking/control/controller_set.hpp"
+#include "ppo_tracking/control/episode_runner.hpp"
+#include "ppo_tracking/io/atomic_file.hpp"
+#include "support/command_line.hpp"
 
 using namespace ppo_tracking;
 
@@ -14,7 +14,8 @@ int main(int argc, char** argv) {
   return runTool("trace", [&] {
     CommandLine cli("trace", "Plays one test reference with each controller and writes a CSV.");
     cli.option("experiment", "smooth", "experiment name or YAML path")
-        .option("config-dir", defaultConfigDir(), "folder with plant.yaml and experiments/")
+        .option("config-dir", "",
+                "folder with plant.yaml and experiments/ (default: the package's config)")
         .option("reference", "0", "index of the test reference")
         .option("pi-gains", "", "PI gains YAML (no PI column when empty)")
         .option("oracle-horizons", "", "comma-separated oracle horizons")
@@ -22,7 +23,7 @@ int main(int argc, char** argv) {
         .option("output", "", "CSV to write (default: results/<experiment>/trace.csv)");
     if (!cli.parse(argc, argv)) return 0;
 
-    const Experiment experiment = Experiment::load(cli.text("config-dir"), cli.text("experiment"));
+    const Experiment experiment = Experiment::load(cli.configDir(), cli.text("experiment"));
     const int index = cli.integer("reference");
     const auto tests = experiment.testReferences();
     if (index < 0 || index >= static_cast<int>(tests.size()))

@@ -4,10 +4,10 @@
 #include <cstdio>
 #include <iostream>
 
-#include "ppo_tracking/argument.hpp"
-#include "ppo_tracking/command_line.hpp"
+#include "ppo_tracking/control/argument.hpp"
 #include "ppo_tracking/experiment.hpp"
 #include "ppo_tracking/training/training_sweep.hpp"
+#include "support/command_line.hpp"
 
 using namespace ppo_tracking;
 
@@ -50,13 +50,14 @@ int main(int argc, char** argv) {
         .option("episodes", "", "episodes per run (default: training.episodes)")
         .option("shard", "1/1", "i/n: train jobs i, i+n, i+2n, ... of the list")
         .option("jobs", "1", "runs trained in parallel (one thread each)")
-        .option("config-dir", defaultConfigDir(), "folder with plant.yaml, ppo.yaml, experiments/")
+        .option("config-dir", "",
+                "folder with plant.yaml, ppo.yaml, experiments/ (default: the package's config)")
         .option("ppo-config", "", "PPO config YAML (default: <config-dir>/ppo.yaml)")
         .option("results", "results", "results folder");
     if (!cli.parse(argc, argv)) return 0;
 
     SweepOptions options;
-    options.config_dir = cli.text("config-dir");
+    options.config_dir = cli.configDir();
     options.results_dir = cli.text("results");
     options.jobs = cli.integer("jobs");
     const std::string ppo_path =

@@ -14,9 +14,9 @@
 #include "ppo_tracking/ReferenceHorizon.h"
 #include "ppo_tracking/SetPiGains.h"
 #include "ppo_tracking/ShaftSpeeds.h"
-#include "ppo_tracking/pi_controller.hpp"
-#include "ppo_tracking/ros/parameter_reader.hpp"
-#include "ppo_tracking/ros/peer_connections.hpp"
+#include "ppo_tracking/control/pi_controller.hpp"
+#include "ppo_tracking/nodes/parameter_reader.hpp"
+#include "ppo_tracking/nodes/peer_connections.hpp"
 
 namespace ppo_tracking {
 namespace {

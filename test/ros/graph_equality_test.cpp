@@ -9,13 +9,13 @@
 #include <memory>
 
 #include "../unit/temporary_directory.hpp"
-#include "ppo_tracking/episode_runner.hpp"
+#include "ppo_tracking/control/episode_runner.hpp"
+#include "ppo_tracking/control/pi_controller.hpp"
+#include "ppo_tracking/control/preview_oracle.hpp"
 #include "ppo_tracking/experiment.hpp"
-#include "ppo_tracking/pi_controller.hpp"
-#include "ppo_tracking/preview_oracle.hpp"
-#include "ppo_tracking/ros/episode_client.hpp"
-#include "ppo_tracking/ros/experiment_library.hpp"
-#include "ppo_tracking/ros/parameter_reader.hpp"
+#include "ppo_tracking/nodes/episode_client.hpp"
+#include "ppo_tracking/nodes/experiment_library.hpp"
+#include "ppo_tracking/nodes/parameter_reader.hpp"
 #include "ppo_tracking/training/policy_controller.hpp"
 #include "test_policy.hpp"
 

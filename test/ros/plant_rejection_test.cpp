@@ -14,8 +14,8 @@
 #include "ppo_tracking/ResetEpisode.h"
 #include "ppo_tracking/ShaftSpeeds.h"
 #include "ppo_tracking/experiment.hpp"
-#include "ppo_tracking/ros/experiment_library.hpp"
-#include "ppo_tracking/ros/peer_connections.hpp"
+#include "ppo_tracking/nodes/experiment_library.hpp"
+#include "ppo_tracking/nodes/peer_connections.hpp"
 
 namespace ppo_tracking {
 namespace {

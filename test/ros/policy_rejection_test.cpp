@@ -17,9 +17,9 @@
 #include "ppo_tracking/SetPolicy.h"
 #include "ppo_tracking/ShaftSpeeds.h"
 #include "ppo_tracking/Transition.h"
-#include "ppo_tracking/ros/parameter_reader.hpp"
-#include "ppo_tracking/ros/peer_connections.hpp"
-#include "ppo_tracking/ros/policy_messages.hpp"
+#include "ppo_tracking/nodes/parameter_reader.hpp"
+#include "ppo_tracking/nodes/peer_connections.hpp"
+#include "ppo_tracking/nodes/policy_messages.hpp"
 #include "ppo_tracking/training/policy_controller.hpp"
 #include "test_policy.hpp"
 

@@ -9,8 +9,8 @@
 #include <string>
 
 #include "../unit/temporary_directory.hpp"
-#include "ppo_tracking/atomic_file.hpp"
-#include "ppo_tracking/ros/parameter_reader.hpp"
+#include "ppo_tracking/io/atomic_file.hpp"
+#include "ppo_tracking/nodes/parameter_reader.hpp"
 #include "ppo_tracking/training/run_files.hpp"
 #include "ppo_tracking/training/training_sweep.hpp"
 

@@ -4,7 +4,7 @@
 
 #include <Eigen/Core>
 
-#include "ppo_tracking/binary_archive.hpp"
+#include "ppo_tracking/io/binary_archive.hpp"
 
 namespace ppo_tracking {
 

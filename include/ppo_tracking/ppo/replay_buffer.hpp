@@ -5,7 +5,7 @@
 
 #include <Eigen/Core>
 
-#include "ppo_tracking/binary_archive.hpp"
+#include "ppo_tracking/io/binary_archive.hpp"
 #include "ppo_tracking/random.hpp"
 
 namespace ppo_tracking {

@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "ppo_tracking/argument.hpp"
+#include "ppo_tracking/control/argument.hpp"
 #include "ppo_tracking/ppo/mlp.hpp"
 
 namespace ppo_tracking {

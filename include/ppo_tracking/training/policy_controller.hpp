@@ -3,8 +3,8 @@
 #include <Eigen/Core>
 #include <string>
 
-#include "ppo_tracking/argument.hpp"
-#include "ppo_tracking/controller.hpp"
+#include "ppo_tracking/control/argument.hpp"
+#include "ppo_tracking/control/controller.hpp"
 #include "ppo_tracking/ppo/gaussian_policy.hpp"
 #include "ppo_tracking/ppo/weights_file.hpp"
 #include "ppo_tracking/random.hpp"

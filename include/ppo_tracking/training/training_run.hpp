@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "ppo_tracking/argument.hpp"
+#include "ppo_tracking/control/argument.hpp"
 #include "ppo_tracking/experiment.hpp"
 #include "ppo_tracking/ppo/ppo_agent.hpp"
 #include "ppo_tracking/ppo/replay_buffer.hpp"

@@ -2,8 +2,8 @@
 
 #include <cstdint>
 
-#include "ppo_tracking/atomic_file.hpp"
-#include "ppo_tracking/binary_archive.hpp"
+#include "ppo_tracking/io/atomic_file.hpp"
+#include "ppo_tracking/io/binary_archive.hpp"
 
 namespace ppo_tracking {
 

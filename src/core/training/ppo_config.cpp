@@ -1,6 +1,6 @@
 #include "ppo_tracking/training/ppo_config.hpp"
 
-#include "ppo_tracking/config_section.hpp"
+#include "ppo_tracking/io/config_section.hpp"
 
 namespace ppo_tracking {
 

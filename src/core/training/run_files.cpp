@@ -5,9 +5,9 @@
 #include <filesystem>
 #include <sstream>
 
-#include "ppo_tracking/atomic_file.hpp"
-#include "ppo_tracking/evaluation.hpp"
-#include "ppo_tracking/json_writer.hpp"
+#include "ppo_tracking/control/evaluation.hpp"
+#include "ppo_tracking/io/atomic_file.hpp"
+#include "ppo_tracking/io/json_writer.hpp"
 
 namespace ppo_tracking {
 

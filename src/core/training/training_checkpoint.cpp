@@ -1,7 +1,7 @@
 // TrainingRun's checkpoint: everything that decides the rest of the run, so
 // a resumed run ends bitwise like an uninterrupted one.
-#include "ppo_tracking/atomic_file.hpp"
-#include "ppo_tracking/binary_archive.hpp"
+#include "ppo_tracking/io/atomic_file.hpp"
+#include "ppo_tracking/io/binary_archive.hpp"
 #include "ppo_tracking/training/training_run.hpp"
 
 namespace ppo_tracking {

@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "ppo_tracking/episode_runner.hpp"
-#include "ppo_tracking/evaluation.hpp"
+#include "ppo_tracking/control/episode_runner.hpp"
+#include "ppo_tracking/control/evaluation.hpp"
 #include "ppo_tracking/training/policy_controller.hpp"
 
 namespace ppo_tracking {

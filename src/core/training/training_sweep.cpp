@@ -8,8 +8,8 @@
 #include <stdexcept>
 #include <thread>
 
-#include "ppo_tracking/atomic_file.hpp"
 #include "ppo_tracking/experiment.hpp"
+#include "ppo_tracking/io/atomic_file.hpp"
 #include "ppo_tracking/training/run_files.hpp"
 #include "ppo_tracking/training/training_run.hpp"
 

@@ -5,7 +5,7 @@
 #include <fstream>
 
 #include "../temporary_directory.hpp"
-#include "ppo_tracking/atomic_file.hpp"
+#include "ppo_tracking/io/atomic_file.hpp"
 
 namespace ppo_tracking {
 namespace {

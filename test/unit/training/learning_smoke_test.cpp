@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
-#include "ppo_tracking/command_line.hpp"
-#include "ppo_tracking/evaluation.hpp"
+#include "../test_config_dir.hpp"
+#include "ppo_tracking/control/evaluation.hpp"
 #include "ppo_tracking/training/training_run.hpp"
 
 namespace ppo_tracking {
@@ -15,8 +15,8 @@ constexpr int kEpisodes = 200;
 double meanTestReward(const TrainingRun& run) { return rewardStatistics(run.testRewards()).mean; }
 
 TEST(LearningSmoke, ResidualPreviewLearnsAndBeatsCurrentReferenceBaseline) {
-  const Experiment e = Experiment::load(defaultConfigDir(), "smooth");
-  PpoConfig config = loadPpoConfig(defaultConfigDir() + "/ppo.yaml");
+  const Experiment e = Experiment::load(testing::configDir(), "smooth");
+  PpoConfig config = loadPpoConfig(testing::configDir() + "/ppo.yaml");
   config.training.episodes = kEpisodes;
   const auto train = [&](const std::string& argument) {
     auto run = std::make_unique<TrainingRun>(

@@ -4,8 +4,8 @@
 #include <stdexcept>
 
 #include "../temporary_directory.hpp"
-#include "ppo_tracking/atomic_file.hpp"
-#include "ppo_tracking/command_line.hpp"
+#include "../test_config_dir.hpp"
+#include "ppo_tracking/io/atomic_file.hpp"
 #include "ppo_tracking/training/run_files.hpp"
 #include "ppo_tracking/training/training_run.hpp"
 #include "ppo_tracking/training/training_sweep.hpp"
@@ -13,12 +13,12 @@
 namespace ppo_tracking {
 namespace {
 
-Experiment smooth() { return Experiment::load(defaultConfigDir(), "smooth"); }
+Experiment smooth() { return Experiment::load(testing::configDir(), "smooth"); }
 
 // Small networks and few epochs: the same code paths as the paper's
 // protocol, fast enough to run many times.
 PpoConfig tinyConfig() {
-  PpoConfig c = loadPpoConfig(defaultConfigDir() + "/ppo.yaml");
+  PpoConfig c = loadPpoConfig(testing::configDir() + "/ppo.yaml");
   c.agent.actor_hidden_sizes = {16, 8};
   c.agent.critic_hidden_sizes = {16, 8};
   c.training.episodes = 6;
@@ -117,7 +117,7 @@ TEST(TrainingRun, CheckpointOfAnotherLayoutOrDamagedFileIsRejected) {
 TEST(TrainRun, KilledRunResumesToTheSameResultFiles) {
   TemporaryDirectory dir;
   SweepOptions options;
-  options.config_dir = defaultConfigDir();
+  options.config_dir = testing::configDir();
   options.config = tinyConfig();
   const TrainingJob job{"smooth", "RPPO1", 0};
 

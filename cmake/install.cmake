@@ -1,0 +1,15 @@
+# What `catkin_make install` delivers: every program users run, the core
+# library and its headers for downstream packages, and the package's data.
+install(TARGETS ppo_tracking_core
+        ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+        LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(TARGETS ${PPO_TRACKING_TOOLS} ${PPO_TRACKING_BENCHES} ${PPO_TRACKING_NODES}
+                ${PPO_TRACKING_ROS_BENCHES}
+        RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+catkin_install_python(PROGRAMS bench/ros_training_time.py scripts/record_bag
+                      DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY launch config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(FILES bench/ros_bench.launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/bench)
+# The best actors of docs/results, so an install can evaluate them.
+install(DIRECTORY docs/results/policies DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

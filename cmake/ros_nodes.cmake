@@ -1,0 +1,40 @@
+# The ROS layer: the node classes (src/nodes/*.cpp but the mains) in one
+# library, and one executable per src/nodes/<name>_node.cpp, called <name>.
+file(GLOB PPO_TRACKING_NODE_MAINS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/nodes/*_node.cpp)
+file(GLOB PPO_TRACKING_ROS_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/nodes/*.cpp)
+list(REMOVE_ITEM PPO_TRACKING_ROS_SOURCES ${PPO_TRACKING_NODE_MAINS})
+add_library(ppo_tracking_nodes STATIC ${PPO_TRACKING_ROS_SOURCES})
+target_link_libraries(ppo_tracking_nodes PUBLIC ppo_tracking_core ${catkin_LIBRARIES})
+add_dependencies(ppo_tracking_nodes ${PROJECT_NAME}_generate_messages_cpp ${catkin_EXPORTED_TARGETS})
+ppo_tracking_target_options(ppo_tracking_nodes)
+
+set(PPO_TRACKING_NODES "")
+foreach(main ${PPO_TRACKING_NODE_MAINS})
+  get_filename_component(main_name ${main} NAME_WE)
+  string(REGEX REPLACE "_node$" "" node ${main_name})
+  add_executable(ppo_tracking_${node} ${main})
+  set_target_properties(ppo_tracking_${node} PROPERTIES OUTPUT_NAME ${node})
+  target_link_libraries(ppo_tracking_${node} ppo_tracking_nodes)
+  ppo_tracking_target_options(ppo_tracking_${node})
+  list(APPEND PPO_TRACKING_NODES ppo_tracking_${node})
+endforeach()
+
+# Benchmarks of the graph: one bench/ros_<name>.cpp each, a node called
+# ros_<name> (started by bench/ros_bench.launch); built, never run as tests.
+file(GLOB PPO_TRACKING_ROS_BENCH_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bench/ros_*.cpp)
+set(PPO_TRACKING_ROS_BENCHES "")
+foreach(source ${PPO_TRACKING_ROS_BENCH_SOURCES})
+  get_filename_component(bench ${source} NAME_WE)
+  add_executable(bench_${bench} ${source})
+  set_target_properties(bench_${bench} PROPERTIES OUTPUT_NAME ${bench})
+  target_link_libraries(bench_${bench} ppo_tracking_nodes)
+  ppo_tracking_target_options(bench_${bench})
+  list(APPEND PPO_TRACKING_ROS_BENCHES bench_${bench})
+endforeach()
+
+# The tools find the package's config at run time in share/ppo_tracking/config
+# beside lib/ppo_tracking/ (src/core/io/config_directory.cpp); in devel space
+# that is a link to the source tree's config.
+file(MAKE_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_SHARE_DESTINATION})
+file(CREATE_LINK ${PROJECT_SOURCE_DIR}/config
+     ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_SHARE_DESTINATION}/config SYMBOLIC)

@@ -1,0 +1,55 @@
+# The tests of the catkin build: the core's gtests, the result scripts'
+# unittests, launch-file checks, the nodes' rostests and the install test.
+include(cmake/unit_tests.cmake)
+catkin_add_gtest(ppo_tracking_unit_tests ${PPO_TRACKING_UNIT_TEST_SOURCES}
+                 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+target_link_libraries(ppo_tracking_unit_tests ppo_tracking_core GTest::gtest_main)
+ppo_tracking_unit_test_options(ppo_tracking_unit_tests)
+
+# The statistics and claim verdicts of docs/results (scripts/test_*.py).
+add_test(NAME python_result_scripts
+         COMMAND /usr/bin/python3 -m unittest discover -s ${PROJECT_SOURCE_DIR}/scripts
+                 -p "test_*.py")
+
+# Every launch file resolves, with every node it starts: experiment.launch in
+# each controller and mode includes all of launch/; bench/ros_bench.launch in
+# each bench.
+find_package(roslaunch REQUIRED)
+foreach(bench lockstep realtime)
+  roslaunch_add_file_check(bench/ros_bench.launch bench:=${bench}
+                           DEPENDENCIES ${PPO_TRACKING_NODES} ${PPO_TRACKING_ROS_BENCHES})
+endforeach()
+foreach(controller pi oracle cppo gppo rppo)
+  roslaunch_add_file_check(launch/experiment.launch controller:=${controller} record:=true
+                           DEPENDENCIES ${PPO_TRACKING_NODES})
+endforeach()
+foreach(controller cppo gppo rppo)
+  roslaunch_add_file_check(launch/experiment.launch controller:=${controller} mode:=train
+                           DEPENDENCIES ${PPO_TRACKING_NODES})
+endforeach()
+
+# ppo_tracking_rostest(<node> <test>...): the gtest node test/ros/<node>.cpp,
+# run by each test/ros/<test>.test.
+find_package(rostest REQUIRED)
+function(ppo_tracking_rostest test_node first_test)
+  add_rostest_gtest(${test_node} test/ros/${first_test}.test test/ros/${test_node}.cpp)
+  target_link_libraries(${test_node} ppo_tracking_nodes)
+  add_dependencies(${test_node} ${PPO_TRACKING_NODES})
+  ppo_tracking_target_options(${test_node})
+  foreach(test ${ARGN})
+    add_rostest(test/ros/${test}.test DEPENDENCIES ${test_node})
+  endforeach()
+endfunction()
+ppo_tracking_rostest(graph_equality_test graph_equality_pi graph_equality_oracle
+                     graph_equality_policy)
+ppo_tracking_rostest(plant_rejection_test plant_rejection)
+ppo_tracking_rostest(controller_rejection_test controller_rejection)
+ppo_tracking_rostest(policy_rejection_test policy_rejection)
+ppo_tracking_rostest(trainer_equality_test trainer_equality)
+
+# `catkin_make install` into a temporary prefix, then the installed tool, the
+# lock-step graph (with a bag recorded into a new folder) and a downstream
+# package, all from outside the source tree with only install/setup.bash.
+add_test(NAME install_space
+         COMMAND ${PROJECT_SOURCE_DIR}/test/install/install_space_test.sh ${CMAKE_BINARY_DIR}
+                 ${PROJECT_SOURCE_DIR}/test/install/downstream)

@@ -1,0 +1,25 @@
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "ppo_tracking/control/controller.hpp"
+#include "ppo_tracking/experiment.hpp"
+
+namespace ppo_tracking {
+
+struct NamedController {
+  std::string label;
+  std::unique_ptr<Controller> controller;
+};
+
+// The rows the evaluation tools compare, in this order: PI (when a gains
+// file is given), one preview oracle per horizon, then saved policies given
+// as "LABEL=WEIGHTS" or "WEIGHTS" (labelled by their argument layout).
+std::vector<NamedController> makeControllers(const Experiment& experiment,
+                                             const std::string& pi_gains_path,
+                                             const std::vector<int>& oracle_horizons,
+                                             const std::vector<std::string>& policies);
+
+}  // namespace ppo_tracking

@@ -1,0 +1,54 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "ppo_tracking/control/pi_controller.hpp"
+#include "ppo_tracking/experiment.hpp"
+
+namespace ppo_tracking {
+
+struct PiFitConfig {
+  double proportional_min = 0.0;
+  double proportional_max = 40.0;
+  int proportional_points = 41;
+  double integral_min = 0.0;
+  double integral_max = 40.0;
+  int integral_points = 41;
+  int max_iterations = 200;
+};
+
+PiFitConfig loadPiFitConfig(const std::string& path);
+
+struct PiFitResult {
+  PiGains grid_gains;
+  double grid_cost = 0.0;
+  PiGains gains;
+  double cost = 0.0;
+  double gradient_norm = 0.0;
+  std::string ceres_report;
+  double grid_seconds = 0.0;
+  double refine_seconds = 0.0;
+};
+
+// Fits (K_P, K_I) by minimising the mean cost (negative episodic reward)
+// over the experiment's training references, the ones PPO trains on: a grid
+// search to avoid local minima, then Ceres' LBFGS with automatic derivatives
+// through the simulated episodes.
+class PiGainFit {
+ public:
+  PiGainFit(const Experiment& experiment, PiFitConfig config);
+
+  double cost(const PiGains& gains) const;
+  // d cost / d (K_P, K_I)
+  std::vector<double> gradient(const PiGains& gains) const;
+
+  PiFitResult fit() const;
+
+ private:
+  const Experiment& experiment_;
+  PiFitConfig config_;
+  std::vector<Reference> references_;
+};
+
+}  // namespace ppo_tracking

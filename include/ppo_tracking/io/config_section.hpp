@@ -1,0 +1,75 @@
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "ppo_tracking/io/yaml_document.hpp"
+
+namespace ppo_tracking {
+
+class ConfigError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct Range {
+  double min;
+  double max;
+  bool min_exclusive = false;
+
+  static Range positive();
+  static Range nonNegative();
+  static Range between(double lo, double hi);
+  static Range any();
+};
+
+// Typed, validated access to one mapping of a config file. Every getter
+// requires its key; every error names the file, line and full key path.
+// finish() rejects keys nobody read, so a misspelt key is an error instead
+// of a silently ignored setting.
+class ConfigSection {
+ public:
+  ConfigSection(std::shared_ptr<const YamlNode> document, std::string source);
+
+  // The whole document of a YAML file (its top-level mapping).
+  static ConfigSection openFile(const std::string& path);
+  // The mapping under `root_key` of a file that holds nothing else.
+  static ConfigSection fromFile(const std::string& path, const std::string& root_key);
+
+  bool has(const std::string& key) const;
+  // The keys of this mapping in file order.
+  std::vector<std::string> keys() const;
+  double number(const std::string& key, Range range);
+  long integer(const std::string& key, long min, long max);
+  std::uint64_t seed(const std::string& key);
+  bool boolean(const std::string& key);
+  std::string text(const std::string& key);
+  std::string choice(const std::string& key, const std::vector<std::string>& options);
+  std::vector<double> numbers(const std::string& key, Range range, std::size_t min_count = 1);
+  std::vector<int> integers(const std::string& key, long min, long max, std::size_t min_count = 1);
+  ConfigSection section(const std::string& key);
+  void finish() const;
+
+  const std::string& source() const { return source_; }
+  [[noreturn]] void fail(const std::string& key, const std::string& what) const;
+
+ private:
+  ConfigSection(std::shared_ptr<const YamlNode> document, const YamlNode& node, std::string source,
+                std::string path);
+  const YamlNode& require(const std::string& key, YamlNode::Kind kind);
+  std::string where(const std::string& key) const;
+  double parseNumber(const YamlNode& node, const std::string& key, Range range) const;
+  long parseInteger(const YamlNode& node, const std::string& key, long min, long max) const;
+
+  std::shared_ptr<const YamlNode> document_;  // keeps node_ alive
+  const YamlNode* node_;
+  std::string source_;
+  std::string path_;
+  std::set<std::string> read_;
+};
+
+}  // namespace ppo_tracking

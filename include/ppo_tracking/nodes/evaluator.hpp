@@ -1,0 +1,36 @@
+#pragma once
+
+#include <ros/node_handle.h>
+
+#include <cstdint>
+#include <string>
+
+#include "ppo_tracking/nodes/episode_client.hpp"
+#include "ppo_tracking/nodes/parameter_reader.hpp"
+
+namespace ppo_tracking::nodes {
+
+// The episode driver: plays ~episodes episodes of a reference set through
+// the graph, logs each episodic reward (ROS_INFO) and writes the results
+// JSON of the headless evaluation (resultTableJson) to ~output.
+class EvaluatorNode {
+ public:
+  EvaluatorNode(ros::NodeHandle& handle, ros::NodeHandle& private_handle);
+
+  // Plays every episode; returns the process exit code.
+  int run();
+
+ private:
+  EvaluatorNode(ros::NodeHandle& handle, const ParameterReader& parameters);
+
+  std::string experiment_;
+  std::string reference_set_;
+  std::uint32_t first_reference_;
+  std::uint32_t episodes_;
+  std::uint32_t first_episode_;
+  std::string output_;
+  ros::WallDuration start_timeout_;
+  EpisodeClient client_;
+};
+
+}  // namespace ppo_tracking::nodes

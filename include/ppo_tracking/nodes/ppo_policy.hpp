@@ -1,0 +1,67 @@
+#pragma once
+
+#include <ros/node_handle.h>
+#include <ros/service_server.h>
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "ppo_tracking/LoadPolicy.h"
+#include "ppo_tracking/SetPolicy.h"
+#include "ppo_tracking/control/argument.hpp"
+#include "ppo_tracking/nodes/controller_loop.hpp"
+#include "ppo_tracking/nodes/transition_recorder.hpp"
+#include "ppo_tracking/ppo/weights_file.hpp"
+#include "ppo_tracking/random.hpp"
+#include "ppo_tracking/training/policy_controller.hpp"
+
+namespace ppo_tracking::nodes {
+
+// A PPO actor in the loop: the core PolicyController of the argument layout
+// ~argument (CPPO, GPPO<N>, RPPO<N>), with the weights of ~weights_file, of
+// a file named at run time (~load_policy: the mean action) or of the
+// trainer (~set_policy: the mean, or samples from the random stream the
+// trainer hands over). New weights apply from the next episode on; weights
+// of another layout are refused and the node keeps its own. Publishes
+// T_cap = max(0, u) with the action, its log-probability and the policy
+// version, and each step's Transition for the trainer.
+class PpoPolicyNode {
+ public:
+  PpoPolicyNode(ros::NodeHandle& handle, ros::NodeHandle& private_handle);
+
+ private:
+  PpoPolicyNode(ros::NodeHandle& handle, ros::NodeHandle& private_handle,
+                const ParameterReader& parameters);
+
+  // What an episode is played with.
+  struct Policy {
+    PolicyController controller;
+    bool exploring;
+    Random stream;  // drawn from when exploring
+    std::uint32_t version;
+  };
+
+  Controller* controllerForEpisode();
+  void amend(ClutchTorque& torque) const;
+  void acted(const ShaftSpeeds& speeds, const ReferenceHorizon& horizon);
+  bool loadPolicy(LoadPolicy::Request& request, LoadPolicy::Response& response);
+  bool setPolicy(SetPolicy::Request& request, SetPolicy::Response& response);
+  // Reads weights with `read` (which checks them against the node's layout)
+  // and keeps them for the next episode; a refusal is counted, logged and
+  // returned as the message.
+  bool queue(const std::string& subject,
+             const std::function<PolicyWeights(const WeightsExpectation&)>& read, bool exploring,
+             const Random::State& stream, std::uint32_t version, std::string& message);
+
+  ArgumentLayout layout_;
+  ControllerLoop loop_;
+  TransitionRecorder transitions_;
+  std::optional<Policy> next_;  // applies from the next episode on
+  std::optional<Policy> current_;
+  ros::ServiceServer load_policy_;
+  ros::ServiceServer set_policy_;
+};
+
+}  // namespace ppo_tracking::nodes

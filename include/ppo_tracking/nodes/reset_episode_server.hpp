@@ -1,0 +1,64 @@
+#pragma once
+
+#include <ros/node_handle.h>
+#include <ros/service_server.h>
+
+#include <cstdint>
+#include <functional>
+#include <stdexcept>
+#include <string>
+
+#include "ppo_tracking/ResetEpisode.h"
+#include "ppo_tracking/nodes/experiment_library.hpp"
+#include "ppo_tracking/nodes/input_statistics.hpp"
+#include "ppo_tracking/nodes/parameter_reader.hpp"
+
+namespace ppo_tracking::nodes {
+
+// A refused ResetEpisode request; `reason` is its key in the statistics.
+class ResetRefused : public std::runtime_error {
+ public:
+  ResetRefused(std::string reason, const std::string& message)
+      : std::runtime_error(message), reason_(std::move(reason)) {}
+  const std::string& reason() const { return reason_; }
+
+ private:
+  std::string reason_;
+};
+
+// What a valid ResetEpisode request asks for.
+struct EpisodeRequest {
+  const Experiment& experiment;
+  Reference reference;
+  std::uint32_t episode;
+};
+
+// Serves ~reset_episode for the plant and the reference node. Reads
+// ~experiment (the default of requests that name none) and ~config_dir,
+// resolves each request to an experiment and a reference and hands them to
+// `start`, which may still refuse by throwing ResetRefused. Episode indices
+// must increase, so messages of an older episode are recognisably stale.
+// Refusals are counted, logged and answered with ok = false; the node keeps
+// its current episode.
+class ResetEpisodeServer {
+ public:
+  using Start = std::function<void(const EpisodeRequest&)>;
+
+  ResetEpisodeServer(ros::NodeHandle& private_handle, const ParameterReader& parameters,
+                     InputStatistics& statistics, Start start);
+
+  const Experiment& defaultExperiment() { return experiments_.get(default_experiment_); }
+
+ private:
+  bool serve(ResetEpisode::Request& request, ResetEpisode::Response& response);
+  EpisodeRequest resolve(const ResetEpisode::Request& request);
+
+  ExperimentLibrary experiments_;
+  std::string default_experiment_;
+  std::uint32_t episode_ = 0;  // the last episode started; 0 before the first
+  InputStatistics& statistics_;
+  Start start_;
+  ros::ServiceServer service_;
+};
+
+}  // namespace ppo_tracking::nodes

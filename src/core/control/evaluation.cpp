@@ -1,0 +1,76 @@
+#include "ppo_tracking/control/evaluation.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "ppo_tracking/control/episode_runner.hpp"
+#include "ppo_tracking/io/json_writer.hpp"
+
+namespace ppo_tracking {
+
+RewardStatistics rewardStatistics(const std::vector<double>& rewards) {
+  RewardStatistics s;
+  s.count = rewards.size();
+  if (rewards.empty()) return s;
+  for (const double r : rewards) s.mean += r;
+  s.mean /= static_cast<double>(rewards.size());
+  double squares = 0.0;
+  for (const double r : rewards) squares += (r - s.mean) * (r - s.mean);
+  s.std = std::sqrt(squares / static_cast<double>(rewards.size()));
+  return s;
+}
+
+std::vector<double> scoreController(const Experiment& experiment, Controller& controller,
+                                    const std::vector<Reference>& references) {
+  TrackingEnvironment environment = experiment.makeEnvironment();
+  return scoreController(environment, controller, references);
+}
+
+std::vector<double> scoreController(TrackingEnvironment& environment, Controller& controller,
+                                    const std::vector<Reference>& references) {
+  std::vector<double> rewards;
+  rewards.reserve(references.size());
+  for (const Reference& reference : references)
+    rewards.push_back(episodicReward(environment, controller, reference));
+  return rewards;
+}
+
+std::string resultTableMarkdown(const std::string& experiment, const std::vector<ResultRow>& rows) {
+  std::ostringstream out;
+  out << "Experiment: " << experiment << "\n\n"
+      << "| controller | runs | episodes | mean episodic reward | std episodic reward |\n"
+      << "|---|---:|---:|---:|---:|\n";
+  for (const ResultRow& row : rows) {
+    const RewardStatistics s = rewardStatistics(row.rewards);
+    char line[256];
+    std::snprintf(line, sizeof line, "| %s | %d | %zu | %.6g | %.6g |\n", row.label.c_str(),
+                  row.runs, s.count, s.mean, s.std);
+    out << line;
+  }
+  return out.str();
+}
+
+std::string resultTableJson(const std::string& experiment, const std::vector<ResultRow>& rows) {
+  JsonWriter json;
+  json.beginObject().key("experiment").value(experiment).key("rows").beginArray();
+  for (const ResultRow& row : rows) {
+    const RewardStatistics s = rewardStatistics(row.rewards);
+    json.beginObject()
+        .key("controller")
+        .value(row.label)
+        .key("runs")
+        .value(row.runs)
+        .key("mean")
+        .value(s.mean)
+        .key("std")
+        .value(s.std)
+        .key("episodic_rewards")
+        .values(row.rewards)
+        .endObject();
+  }
+  json.endArray().endObject();
+  return json.str();
+}
+
+}  // namespace ppo_tracking

@@ -1,0 +1,40 @@
+#include "ppo_tracking/control/pi_controller.hpp"
+
+#include <iomanip>
+#include <limits>
+#include <sstream>
+
+#include "ppo_tracking/io/atomic_file.hpp"
+#include "ppo_tracking/io/config_section.hpp"
+
+namespace ppo_tracking {
+
+PiController::PiController(PiGains gains, double input_torque, double time_step)
+    : gains_(gains), law_(gains.proportional, gains.integral, input_torque, time_step) {}
+
+void writePiGains(const std::string& path, const std::string& experiment, const PiGains& gains,
+                  double cost) {
+  std::ostringstream out;
+  out << std::setprecision(std::numeric_limits<double>::max_digits10);
+  out << "# Written by fit_pi_gains: grid search, then Ceres LBFGS.\n"
+      << "pi_gains:\n"
+      << "  experiment: " << experiment << "\n"
+      << "  proportional: " << gains.proportional << "\n"
+      << "  integral: " << gains.integral << "\n"
+      << "  mean_training_cost: " << cost << "\n";
+  writeFileAtomically(path, out.str());
+}
+
+PiGains loadPiGains(const std::string& path) {
+  ConfigSection section = ConfigSection::fromFile(path, "pi_gains");
+  PiGains gains;
+  section.text("experiment");
+  // Any finite gains: the unconstrained fit may find a negative K_I.
+  gains.proportional = section.number("proportional", Range::any());
+  gains.integral = section.number("integral", Range::any());
+  section.number("mean_training_cost", Range::any());
+  section.finish();
+  return gains;
+}
+
+}  // namespace ppo_tracking

@@ -1,0 +1,134 @@
+#include "ppo_tracking/control/pi_gain_fit.hpp"
+
+// GCC 12 with AVX-512 flags Eigen's packet loads of Ceres' Jet<double, 2> as
+// out of bounds; the loads are masked (a false positive, seen only here).
+#pragma GCC diagnostic ignored "-Warray-bounds"
+
+#include <ceres/ceres.h>
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "ppo_tracking/io/config_section.hpp"
+#include "ppo_tracking/plant/reward.hpp"
+
+namespace ppo_tracking {
+
+PiFitConfig loadPiFitConfig(const std::string& path) {
+  ConfigSection fit = ConfigSection::fromFile(path, "pi_fit");
+  PiFitConfig c;
+  c.proportional_min = fit.number("proportional_min", Range::nonNegative());
+  c.proportional_max = fit.number("proportional_max", Range::between(c.proportional_min, 1e6));
+  c.proportional_points = static_cast<int>(fit.integer("proportional_points", 2, 10000));
+  c.integral_min = fit.number("integral_min", Range::nonNegative());
+  c.integral_max = fit.number("integral_max", Range::between(c.integral_min, 1e6));
+  c.integral_points = static_cast<int>(fit.integer("integral_points", 2, 10000));
+  c.max_iterations = static_cast<int>(fit.integer("max_iterations", 1, 100000));
+  fit.finish();
+  return c;
+}
+
+namespace {
+
+// Mean over references of the negative episodic reward of PI(K_P, K_I).
+class PiEpisodesCost {
+ public:
+  PiEpisodesCost(const Experiment& experiment, const std::vector<Reference>& references)
+      : experiment_(experiment), references_(references) {}
+
+  template <typename T>
+  bool operator()(const T* gains, T* cost) const {
+    const DriveTrainParameters& p = experiment_.plant().drive_train;
+    const DriveTrain<T> plant(p, experiment_.config().lag);
+    const double beta = experiment_.config().reward_beta;
+    PiLaw<T> pi(gains[0], gains[1], p.input_torque, p.time_step);
+    T sum(0);
+    for (const Reference& reference : references_) {
+      auto state = plant.initialState(T(reference.initialInputSpeed()));
+      pi.reset();
+      for (int k = 0; k < reference.steps(); ++k) {
+        const T clutch =
+            plant.clutchTorque(state, pi.capacityTorque(state.input_speed, reference.at(k)));
+        state = plant.step(state, clutch);
+        sum -= trackingReward(state.input_speed, reference.at(k + 1), clutch, beta, p.input_torque);
+      }
+    }
+    *cost = sum / T(static_cast<double>(references_.size()));
+    return true;
+  }
+
+ private:
+  const Experiment& experiment_;
+  const std::vector<Reference>& references_;
+};
+
+double secondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+PiGainFit::PiGainFit(const Experiment& experiment, PiFitConfig config)
+    : experiment_(experiment), config_(config), references_(experiment.trainingReferences()) {}
+
+double PiGainFit::cost(const PiGains& gains) const {
+  const double parameters[2] = {gains.proportional, gains.integral};
+  double value = 0.0;
+  PiEpisodesCost(experiment_, references_)(parameters, &value);
+  return value;
+}
+
+std::vector<double> PiGainFit::gradient(const PiGains& gains) const {
+  ceres::AutoDiffFirstOrderFunction<PiEpisodesCost, 2> function(
+      new PiEpisodesCost(experiment_, references_));
+  const double parameters[2] = {gains.proportional, gains.integral};
+  double value = 0.0;
+  std::vector<double> g(2);
+  function.Evaluate(parameters, &value, g.data());
+  return g;
+}
+
+PiFitResult PiGainFit::fit() const {
+  PiFitResult result;
+  const auto grid_start = std::chrono::steady_clock::now();
+  result.grid_cost = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < config_.proportional_points; ++i) {
+    for (int j = 0; j < config_.integral_points; ++j) {
+      const PiGains candidate{
+          config_.proportional_min + (config_.proportional_max - config_.proportional_min) * i /
+                                         (config_.proportional_points - 1),
+          config_.integral_min +
+              (config_.integral_max - config_.integral_min) * j / (config_.integral_points - 1)};
+      const double c = cost(candidate);
+      if (c < result.grid_cost) {
+        result.grid_cost = c;
+        result.grid_gains = candidate;
+      }
+    }
+  }
+  result.grid_seconds = secondsSince(grid_start);
+
+  const auto refine_start = std::chrono::steady_clock::now();
+  double parameters[2] = {result.grid_gains.proportional, result.grid_gains.integral};
+  ceres::GradientProblem problem(new ceres::AutoDiffFirstOrderFunction<PiEpisodesCost, 2>(
+      new PiEpisodesCost(experiment_, references_)));
+  ceres::GradientProblemSolver::Options options;
+  options.line_search_direction_type = ceres::LBFGS;
+  options.max_num_iterations = config_.max_iterations;
+  options.function_tolerance = 1e-12;
+  options.gradient_tolerance = 1e-10;
+  options.parameter_tolerance = 1e-12;
+  ceres::GradientProblemSolver::Summary summary;
+  ceres::Solve(options, problem, parameters, &summary);
+  result.refine_seconds = secondsSince(refine_start);
+
+  result.gains = {parameters[0], parameters[1]};
+  result.cost = cost(result.gains);
+  const std::vector<double> g = gradient(result.gains);
+  result.gradient_norm = std::hypot(g[0], g[1]);
+  result.ceres_report = summary.FullReport();
+  return result;
+}
+
+}  // namespace ppo_tracking

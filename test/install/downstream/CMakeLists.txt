@@ -1,0 +1,8 @@
+cmake_minimum_required(VERSION 3.16)
+project(ppo_tracking_downstream CXX)
+set(CMAKE_CXX_STANDARD 17)
+find_package(catkin REQUIRED COMPONENTS ppo_tracking)
+catkin_package()
+include_directories(${catkin_INCLUDE_DIRS})
+add_executable(step_drive_train src/step_drive_train.cpp)
+target_link_libraries(step_drive_train ${catkin_LIBRARIES})

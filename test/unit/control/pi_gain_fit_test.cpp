@@ -1,0 +1,92 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "../test_config_dir.hpp"
+#include "ppo_tracking/control/evaluation.hpp"
+#include "ppo_tracking/control/pi_gain_fit.hpp"
+
+namespace ppo_tracking {
+namespace {
+
+// A small training set keeps the test fast; the fit is the same code.
+Experiment smallExperiment(const std::string& name, int references) {
+  const std::string dir = testing::configDir();
+  ExperimentConfig config = loadExperimentConfig(dir + "/experiments/" + name + ".yaml");
+  config.training_references = references;
+  return Experiment(loadPlantConfig(dir + "/plant.yaml"), config);
+}
+
+PiFitConfig coarseGrid() {
+  PiFitConfig c;
+  c.proportional_points = 11;
+  c.integral_points = 11;
+  return c;
+}
+
+TEST(PiLaw, MatchesItsFormula) {
+  PiLaw<double> pi(2.0, 3.0, 20.0, 0.01);
+  EXPECT_DOUBLE_EQ(pi.capacityTorque(210.0, 209.0), 20.0 + 2.0 * 1.0 + 3.0 * 0.01 * 1.0);
+  EXPECT_DOUBLE_EQ(pi.capacityTorque(211.0, 209.0), 20.0 + 2.0 * 2.0 + 3.0 * 0.01 * 3.0);
+  EXPECT_DOUBLE_EQ(pi.capacityTorque(100.0, 209.0), 0.0);  // clamped at T_cap >= 0
+  pi.reset();
+  EXPECT_DOUBLE_EQ(pi.capacityTorque(209.0, 209.0), 20.0);
+}
+
+TEST(PiGainFit, ConvergesToAStationaryMinimumFromTheGridOptimum) {
+  const Experiment experiment = smallExperiment("smooth", 40);
+  const PiGainFit fit(experiment, coarseGrid());
+  const PiFitResult result = fit.fit();
+  EXPECT_LE(result.cost, result.grid_cost);
+  EXPECT_LT(result.gradient_norm, 1e-5 * (1.0 + result.cost));
+  const double step = 0.05;
+  for (const auto& [dp, di] : {std::pair{step, 0.0}, {-step, 0.0}, {0.0, step}, {0.0, -step}}) {
+    const PiGains neighbour{result.gains.proportional + dp, result.gains.integral + di};
+    EXPECT_GT(fit.cost(neighbour), result.cost) << dp << " " << di;
+  }
+}
+
+TEST(PiGainFit, ProportionalGainOnTheScaleOfDeadBeatOnSmoothReferences) {
+  // With beta = 0 the dead-beat gain J_in / dT = 20.9 (the paper found 20.88)
+  // sets the scale: a unit error in rpm instead of rad/s would move the
+  // optimum by a factor 9.55. The optimum lies somewhat above dead-beat,
+  // because a feedback gain g = K_P dT / J_in > 1 shrinks the lag error on
+  // the spline's rising and falling stretches (ramp error ~ 1/g), and the
+  // loop stays stable for g < 2.
+  const Experiment experiment = smallExperiment("smooth", 40);
+  const PiGainFit fit(experiment, coarseGrid());
+  const PiFitResult result = fit.fit();
+  const double dead_beat = 0.209 / 0.01;
+  EXPECT_GT(result.gains.proportional, dead_beat);
+  EXPECT_LT(result.gains.proportional, 1.5 * dead_beat);
+  EXPECT_LT(result.cost, fit.cost({20.88, 11.08}));
+}
+
+TEST(PiGainFit, AutomaticGradientMatchesFiniteDifferences) {
+  const Experiment experiment = smallExperiment("discontinuities", 5);
+  const PiGainFit fit(experiment, coarseGrid());
+  const PiGains at{15.0, 4.0};
+  const std::vector<double> g = fit.gradient(at);
+  const double h = 1e-5;
+  const double dp = (fit.cost({at.proportional + h, at.integral}) -
+                     fit.cost({at.proportional - h, at.integral})) /
+                    (2 * h);
+  const double di = (fit.cost({at.proportional, at.integral + h}) -
+                     fit.cost({at.proportional, at.integral - h})) /
+                    (2 * h);
+  EXPECT_NEAR(g[0], dp, 1e-5 * (1.0 + std::abs(dp)));
+  EXPECT_NEAR(g[1], di, 1e-5 * (1.0 + std::abs(di)));
+}
+
+TEST(PiGainFit, CostEqualsNegativeMeanEpisodicRewardOfThePiController) {
+  const Experiment experiment = smallExperiment("offsets", 10);
+  const PiGainFit fit(experiment, coarseGrid());
+  const PiGains gains{20.88, 11.08};
+  PiController pi(gains, 20.0, 0.01);
+  const RewardStatistics s =
+      rewardStatistics(scoreController(experiment, pi, experiment.trainingReferences()));
+  EXPECT_NEAR(fit.cost(gains), -s.mean, 1e-12);
+}
+
+}  // namespace
+}  // namespace ppo_tracking
