@@ -4,7 +4,8 @@ file(GLOB PPO_TRACKING_TOOL_SUPPORT_SOURCES CONFIGURE_DEPENDS
      ${PROJECT_SOURCE_DIR}/src/tools/support/*.cpp)
 add_library(ppo_tracking_tool_support STATIC ${PPO_TRACKING_TOOL_SUPPORT_SOURCES})
 target_include_directories(ppo_tracking_tool_support PUBLIC ${PROJECT_SOURCE_DIR}/src/tools)
-target_link_libraries(ppo_tracking_tool_support PUBLIC ppo_tracking_core)
+find_package(CLI11 2.1 REQUIRED)
+target_link_libraries(ppo_tracking_tool_support PUBLIC ppo_tracking_core CLI11::CLI11)
 ppo_tracking_target_options(ppo_tracking_tool_support)
 
 file(GLOB PPO_TRACKING_TOOL_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/tools/*.cpp)

@@ -26,7 +26,8 @@ struct ExperimentSeeds {
 };
 
 struct ExperimentConfig {
-  std::string name;
+  std::string name;         // a plain name: results go in a folder of this name
+  std::string source_path;  // the YAML file it was read from
   ReferenceConfig reference;
   double reward_beta = 0.0;
   LagOptions lag;

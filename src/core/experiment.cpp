@@ -1,5 +1,6 @@
 #include "ppo_tracking/experiment.hpp"
 
+#include <cctype>
 #include <filesystem>
 #include <stdexcept>
 
@@ -26,10 +27,43 @@ PlantConfig loadPlantConfig(const std::string& path) {
   return c;
 }
 
+namespace {
+
+bool isPlainName(const std::string& name) {
+  if (name.empty() || name.front() == '.') return false;
+  for (const char c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-' && c != '.')
+      return false;
+  return true;
+}
+
+// Optional time_column or step_column, and value_column: the CSV header.
+CsvColumns csvColumns(ConfigSection& reference) {
+  CsvColumns columns;
+  const bool time = reference.has("time_column");
+  if (time && reference.has("step_column"))
+    reference.fail("step_column", "give time_column or step_column, not both");
+  if (time || reference.has("step_column")) {
+    columns.first = reference.text(time ? "time_column" : "step_column");
+    columns.first_is_time = time;
+  }
+  if (reference.has("value_column")) columns.value = reference.text("value_column");
+  if (columns.first == columns.value && !columns.first.empty())
+    reference.fail("value_column", "the two columns need different names");
+  return columns;
+}
+
+}  // namespace
+
 ExperimentConfig loadExperimentConfig(const std::string& path) {
   ConfigSection experiment = ConfigSection::fromFile(path, "experiment");
   ExperimentConfig c;
   c.name = experiment.text("name");
+  if (!isPlainName(c.name))
+    experiment.fail("name", "'" + c.name +
+                                "' is not a plain name (letters, digits, '_', '-', '.'; not "
+                                "starting with '.'): the results go in a folder of this name");
+  c.source_path = path;
 
   ConfigSection reference = experiment.section("reference");
   ReferenceConfig& r = c.reference;
@@ -38,6 +72,7 @@ ExperimentConfig loadExperimentConfig(const std::string& path) {
     r.csv_path = reference.text("csv_path");
     if (std::filesystem::path(r.csv_path).is_relative())
       r.csv_path = (std::filesystem::path(path).parent_path() / r.csv_path).string();
+    r.csv_columns = csvColumns(reference);
   } else {
     r.steps = static_cast<int>(reference.integer("steps", 1, 1000000));
     r.knots = static_cast<int>(reference.integer("knots", 4, r.steps + 1));

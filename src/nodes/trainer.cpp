@@ -24,7 +24,7 @@ TrainingJob jobParameters(const ParameterReader& parameters) {
   } catch (const std::invalid_argument& e) {
     parameters.fail("argument", e.what());
   }
-  job.run = parameters.integer("run", 0, 1000000, 0);
+  job.run = parameters.integer("run", 0, kMaxRunIndex, 0);
   return job;
 }
 
@@ -51,7 +51,7 @@ TrainerNode::TrainerNode(ros::NodeHandle& handle, ros::NodeHandle& private_handl
 TrainerNode::TrainerNode(ros::NodeHandle& handle, const ParameterReader& parameters)
     : job_(jobParameters(parameters)),
       options_(sweepParameters(parameters)),
-      test_references_(loadExperimentParameter(parameters).config().test_references),
+      experiment_(loadExperimentParameter(parameters)),
       start_timeout_(parameters.seconds("start_timeout", 60.0)),
       client_(handle, ros::WallDuration(parameters.seconds("episode_timeout", 10.0)),
               /*collect_transitions=*/true),
@@ -62,14 +62,14 @@ int TrainerNode::run() {
     client_.waitForServices(start_timeout_);
     set_policy_ = connectService<SetPolicy>(handle_, "ppo_policy/set_policy", start_timeout_);
     const RunFiles files(
-        runDirectory(options_.results_dir, job_.experiment, job_.argument, job_.run));
+        runDirectory(options_.results_dir, experiment_.name(), job_.argument, job_.run));
     if (files.finished()) {
       ROS_INFO("%s is finished already (%s exists)", files.directory.c_str(), files.test().c_str());
       return 0;
     }
     const TrainingProtocol& protocol = options_.config.training;
     ROS_INFO("training %s run %d on %s through the graph: %d episodes of %d epochs",
-             job_.argument.c_str(), job_.run, job_.experiment.c_str(), protocol.episodes,
+             job_.argument.c_str(), job_.run, experiment_.name().c_str(), protocol.episodes,
              protocol.epochs_per_episode);
     trainRun(job_, options_, [this](int episode, const TrainingRun& run) { report(episode, run); },
              {[this](TrainingRun& run) { trainEpisode(run); },
@@ -131,11 +131,12 @@ std::vector<double> TrainerNode::testRewards(const TrainingRun& run) {
   setPolicy(makePolicyUpdate(run.bestWeights(), false, run.explorationState(),
                              static_cast<std::uint32_t>(best_epochs)));
   std::vector<double> rewards;
-  for (int i = 0; i < test_references_; ++i)
+  for (int i = 0; i < experiment_.config().test_references; ++i)
     rewards.push_back(episodicReward(play("test", static_cast<std::uint32_t>(i))));
   const RewardStatistics statistics = rewardStatistics(rewards);
   ROS_INFO("best actor (episode %d) on %d test references: mean episodic reward %.6g, std %.6g",
-           run.bestEpisode(), test_references_, statistics.mean, statistics.std);
+           run.bestEpisode(), experiment_.config().test_references, statistics.mean,
+           statistics.std);
   return rewards;
 }
 

@@ -12,39 +12,25 @@
 #include "ppo_tracking/io/atomic_file.hpp"
 #include "ppo_tracking/plant/plant_disturbance.hpp"
 #include "support/command_line.hpp"
+#include "support/tool_options.hpp"
 
 using namespace ppo_tracking;
 
 int main(int argc, char** argv) {
-  return runTool("evaluate", [&] {
-    CommandLine cli("evaluate",
-                    "Scores PI, the preview oracle and saved PPO policies on the test references.");
-    cli.option("experiment", "smooth", "experiment name or YAML path (its test references)")
-        .option("config-dir", "",
-                "folder with plant.yaml and experiments/ (default: the package's config)")
-        .option("pi-gains", "", "PI gains YAML from fit_pi_gains (no PI row when empty)")
-        .option("oracle-horizons", "1", "comma-separated preview horizons N of the oracle rows")
-        .option(
-            "policies", "",
-            "comma-separated LABEL=WEIGHTS or WEIGHTS (label: its argument); one label pools runs")
-        .option("robustness", "", "robustness study YAML: score every row on each scenario")
-        .option("output", "",
-                "JSON file for the table (default: results/<experiment>/evaluation.json)");
-    if (!cli.parse(argc, argv)) return 0;
-
-    const Experiment experiment = Experiment::load(cli.configDir(), cli.text("experiment"));
+  CLI::App app{"", "evaluate"};
+  EvaluateOptions o;
+  declareOptions(app, o);
+  return runTool(app, argc, argv, [&] {
+    const Experiment experiment = Experiment::load(configDirOrPackage(o.config_dir), o.experiment);
     const std::vector<Reference> tests = experiment.testReferences();
-
-    std::vector<int> horizons;
-    for (const std::string& horizon : cli.list("oracle-horizons"))
-      horizons.push_back(parseInteger(horizon, "--oracle-horizons"));
     std::vector<NamedController> controllers =
-        makeControllers(experiment, cli.text("pi-gains"), horizons, cli.list("policies"));
+        makeControllers(experiment, o.pi_gains, parseOracleHorizons(o.oracle_horizons),
+                        splitOptionalList(o.policies, "--policies"));
 
     std::vector<PlantDisturbance> scenarios{PlantDisturbance{}};
     std::uint64_t noise_seed = 0;
-    if (!cli.text("robustness").empty()) {
-      const RobustnessStudy study = loadRobustnessStudy(cli.text("robustness"));
+    if (!o.robustness.empty()) {
+      const RobustnessStudy study = loadRobustnessStudy(o.robustness);
       scenarios = study.scenarios;
       noise_seed = study.noise_seed;
     }
@@ -69,8 +55,8 @@ int main(int argc, char** argv) {
     }
 
     std::cout << resultTableMarkdown(experiment.name(), rows);
-    std::string output = cli.text("output");
-    if (output.empty()) output = "results/" + experiment.name() + "/evaluation.json";
+    const std::string output =
+        o.output.empty() ? "results/" + experiment.name() + "/evaluation.json" : o.output;
     writeFileAtomically(output, resultTableJson(experiment.name(), rows));
     std::printf("wrote %s\n", output.c_str());
     return 0;

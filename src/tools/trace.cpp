@@ -7,33 +7,24 @@
 #include "ppo_tracking/control/episode_runner.hpp"
 #include "ppo_tracking/io/atomic_file.hpp"
 #include "support/command_line.hpp"
+#include "support/tool_options.hpp"
 
 using namespace ppo_tracking;
 
 int main(int argc, char** argv) {
-  return runTool("trace", [&] {
-    CommandLine cli("trace", "Plays one test reference with each controller and writes a CSV.");
-    cli.option("experiment", "smooth", "experiment name or YAML path")
-        .option("config-dir", "",
-                "folder with plant.yaml and experiments/ (default: the package's config)")
-        .option("reference", "0", "index of the test reference")
-        .option("pi-gains", "", "PI gains YAML (no PI column when empty)")
-        .option("oracle-horizons", "", "comma-separated oracle horizons")
-        .option("policies", "", "comma-separated LABEL=WEIGHTS or WEIGHTS")
-        .option("output", "", "CSV to write (default: results/<experiment>/trace.csv)");
-    if (!cli.parse(argc, argv)) return 0;
-
-    const Experiment experiment = Experiment::load(cli.configDir(), cli.text("experiment"));
-    const int index = cli.integer("reference");
+  CLI::App app{"", "trace"};
+  TraceOptions o;
+  declareOptions(app, o);
+  return runTool(app, argc, argv, [&] {
+    const Experiment experiment = Experiment::load(configDirOrPackage(o.config_dir), o.experiment);
+    const int index = o.reference;
     const auto tests = experiment.testReferences();
     if (index < 0 || index >= static_cast<int>(tests.size()))
       throw CommandLineError("--reference: index " + std::to_string(index) + " outside 0.." +
                              std::to_string(tests.size() - 1));
-    std::vector<int> horizons;
-    for (const std::string& h : cli.list("oracle-horizons"))
-      horizons.push_back(parseInteger(h, "--oracle-horizons"));
     std::vector<NamedController> controllers =
-        makeControllers(experiment, cli.text("pi-gains"), horizons, cli.list("policies"));
+        makeControllers(experiment, o.pi_gains, parseOracleHorizons(o.oracle_horizons),
+                        splitOptionalList(o.policies, "--policies"));
 
     TrackingEnvironment environment = experiment.makeEnvironment();
     std::vector<Trajectory> trajectories;
@@ -58,8 +49,8 @@ int main(int argc, char** argv) {
       }
       csv << "\n";
     }
-    std::string output = cli.text("output");
-    if (output.empty()) output = "results/" + experiment.name() + "/trace.csv";
+    const std::string output =
+        o.output.empty() ? "results/" + experiment.name() + "/trace.csv" : o.output;
     writeFileAtomically(output, csv.str());
     std::printf("wrote %s\n", output.c_str());
     return 0;

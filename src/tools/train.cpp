@@ -8,6 +8,7 @@
 #include "ppo_tracking/experiment.hpp"
 #include "ppo_tracking/training/training_sweep.hpp"
 #include "support/command_line.hpp"
+#include "support/tool_options.hpp"
 
 using namespace ppo_tracking;
 
@@ -38,56 +39,25 @@ void printProgress(const SweepProgress& p) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return runTool("train", [&] {
-    CommandLine cli("train",
-                    "Trains PPO runs of the paper's protocol. Finished runs are skipped, "
-                    "interrupted runs resume from their checkpoint.");
-    cli.option("experiment", "smooth", "experiment name (ignored with --plan paper)")
-        .option("arguments", "RPPO1", "comma-separated argument layouts: CPPO, GPPO<N>, RPPO<N>")
-        .option("plan", "", "'paper': every row of the paper's three tables")
-        .option("runs", "", "runs per row (default: training.runs of the PPO config)")
-        .option("first-run", "0", "index of the first run")
-        .option("episodes", "", "episodes per run (default: training.episodes)")
-        .option("shard", "1/1", "i/n: train jobs i, i+n, i+2n, ... of the list")
-        .option("jobs", "1", "runs trained in parallel (one thread each)")
-        .option("config-dir", "",
-                "folder with plant.yaml, ppo.yaml, experiments/ (default: the package's config)")
-        .option("ppo-config", "", "PPO config YAML (default: <config-dir>/ppo.yaml)")
-        .option("results", "results", "results folder");
-    if (!cli.parse(argc, argv)) return 0;
-
+  CLI::App app{"", "train"};
+  TrainOptions o;
+  declareOptions(app, o);
+  return runTool(app, argc, argv, [&] {
     SweepOptions options;
-    options.config_dir = cli.configDir();
-    options.results_dir = cli.text("results");
-    options.jobs = cli.integer("jobs");
-    const std::string ppo_path =
-        cli.text("ppo-config").empty() ? options.config_dir + "/ppo.yaml" : cli.text("ppo-config");
-    options.config = loadPpoConfig(ppo_path);
-    if (!cli.text("episodes").empty()) options.config.training.episodes = cli.integer("episodes");
-    const int runs = cli.text("runs").empty() ? options.config.training.runs : cli.integer("runs");
-    if (runs < 1 || options.config.training.episodes < 1 || options.jobs < 1)
-      throw CommandLineError("--runs, --episodes and --jobs must be >= 1");
+    options.config_dir = configDirOrPackage(o.config_dir);
+    options.results_dir = o.results;
+    options.jobs = o.jobs;
+    options.config =
+        loadPpoConfig(o.ppo_config.empty() ? options.config_dir + "/ppo.yaml" : o.ppo_config);
+    if (o.episodes > 0) options.config.training.episodes = o.episodes;
+    const int runs = o.runs > 0 ? o.runs : options.config.training.runs;
 
-    std::vector<TrainingJob> jobs;
-    if (cli.text("plan") == "paper") {
-      jobs = paperPlan(runs);
-    } else if (!cli.text("plan").empty()) {
-      throw CommandLineError("--plan: unknown plan '" + cli.text("plan") + "' (paper)");
-    } else {
-      for (int run = 0; run < runs; ++run)
-        for (const std::string& argument : cli.list("arguments"))
-          jobs.push_back({cli.text("experiment"), argument, cli.integer("first-run") + run});
-    }
-    const std::string shard = cli.text("shard");
-    const auto slash = shard.find('/');
-    if (slash == std::string::npos) throw CommandLineError("--shard: expected i/n, got " + shard);
-    jobs = selectShard(jobs, parseInteger(shard.substr(0, slash), "--shard"),
-                       parseInteger(shard.substr(slash + 1), "--shard"));
-
-    for (const TrainingJob& job : jobs) {
-      ArgumentLayout::parse(job.argument);
-      Experiment::load(options.config_dir, job.experiment);
-    }
+    std::vector<TrainingJob> jobs = trainingJobs(o, runs);
+    const auto slash = o.shard.find('/');
+    if (slash == std::string::npos) throw CommandLineError("--shard: expected i/n, got " + o.shard);
+    jobs = selectShard(jobs, parseInteger(o.shard.substr(0, slash), "--shard"),
+                       parseInteger(o.shard.substr(slash + 1), "--shard"));
+    for (const TrainingJob& job : jobs) Experiment::load(options.config_dir, job.experiment);
     std::printf("train: %zu run(s) of %d episodes x %d epochs, %d in parallel, results in %s/\n",
                 jobs.size(), options.config.training.episodes,
                 options.config.training.epochs_per_episode, options.jobs,

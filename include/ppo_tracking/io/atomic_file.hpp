@@ -9,6 +9,8 @@ namespace ppo_tracking {
 // file in place. Creates missing parent folders. Throws std::runtime_error.
 void writeFileAtomically(const std::string& path, const std::string& content);
 
+// The whole file; std::runtime_error names the path and the reason (a
+// folder is "is a directory").
 std::string readFile(const std::string& path);
 
 }  // namespace ppo_tracking

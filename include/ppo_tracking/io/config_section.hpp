@@ -7,8 +7,6 @@
 #include <string>
 #include <vector>
 
-#include "ppo_tracking/io/yaml_document.hpp"
-
 namespace ppo_tracking {
 
 class ConfigError : public std::runtime_error {
@@ -27,14 +25,16 @@ struct Range {
   static Range any();
 };
 
-// Typed, validated access to one mapping of a config file. Every getter
-// requires its key; every error names the file, line and full key path.
-// finish() rejects keys nobody read, so a misspelt key is an error instead
-// of a silently ignored setting.
+// Typed, validated access to one mapping of a YAML config file (parsed by
+// yaml-cpp, which stays out of this header). Every getter requires its key;
+// every error names the file, line, column and full key path. finish()
+// rejects keys nobody read, so a misspelt key is an error instead of a
+// silently ignored setting. Duplicate keys, NUL bytes and folders given as
+// files are errors too; a UTF-8 byte order mark is skipped.
 class ConfigSection {
  public:
-  ConfigSection(std::shared_ptr<const YamlNode> document, std::string source);
-
+  // `text` is a whole YAML document; `source` names it in messages.
+  static ConfigSection parse(const std::string& text, const std::string& source);
   // The whole document of a YAML file (its top-level mapping).
   static ConfigSection openFile(const std::string& path);
   // The mapping under `root_key` of a file that holds nothing else.
@@ -58,15 +58,13 @@ class ConfigSection {
   [[noreturn]] void fail(const std::string& key, const std::string& what) const;
 
  private:
-  ConfigSection(std::shared_ptr<const YamlNode> document, const YamlNode& node, std::string source,
-                std::string path);
-  const YamlNode& require(const std::string& key, YamlNode::Kind kind);
+  struct Node;  // a yaml-cpp node (keeps its document alive)
+  enum class Kind { Scalar, Sequence, Mapping };
+  ConfigSection(std::shared_ptr<const Node> node, std::string source, std::string path);
+  Node require(const std::string& key, Kind kind);
   std::string where(const std::string& key) const;
-  double parseNumber(const YamlNode& node, const std::string& key, Range range) const;
-  long parseInteger(const YamlNode& node, const std::string& key, long min, long max) const;
 
-  std::shared_ptr<const YamlNode> document_;  // keeps node_ alive
-  const YamlNode* node_;
+  std::shared_ptr<const Node> node_;
   std::string source_;
   std::string path_;
   std::set<std::string> read_;

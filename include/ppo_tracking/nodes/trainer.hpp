@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "ppo_tracking/PolicyUpdate.h"
+#include "ppo_tracking/experiment.hpp"
 #include "ppo_tracking/nodes/episode_client.hpp"
 #include "ppo_tracking/nodes/parameter_reader.hpp"
 #include "ppo_tracking/training/training_run.hpp"
@@ -42,7 +43,7 @@ class TrainerNode {
 
   TrainingJob job_;
   SweepOptions options_;
-  int test_references_;
+  Experiment experiment_;  // its name names the results folder
   ros::WallDuration start_timeout_;
   EpisodeClient client_;
   ros::NodeHandle handle_;

@@ -34,6 +34,15 @@ class Reference {
   double initial_input_speed_;
 };
 
+// The header of a CSV reference. By default the first line is "time,value"
+// (first column in seconds) or "step,value" (first column a step index);
+// a declared `first` column name takes the header "<first>,<value>" only.
+struct CsvColumns {
+  std::string first;          // empty: "time" or "step" by the header
+  bool first_is_time = true;  // with `first`: seconds, or step index 0, 1, 2, ...
+  std::string value = "value";
+};
+
 struct ReferenceConfig {
   std::string class_name;       // smooth | offsets | discontinuities | csv
   int steps = 100;              // K
@@ -44,6 +53,7 @@ struct ReferenceConfig {
   int max_jumps = 19;
   double jump_amplitude = 0.5;  // square-wave amplitude
   std::string csv_path;         // csv: a recorded profile
+  CsvColumns csv_columns;
 };
 
 // A family of references; reference `index` of the set named by `seed` is

@@ -49,14 +49,18 @@ class SquareWaveReference : public ReferenceClass {
 };
 
 // A user's recorded profile from a CSV file with a header line and two
-// columns: "step,value" (steps 0, 1, 2, ...) or "time,value" (seconds,
-// increasing; resampled at the plant's time step by linear interpolation).
-// Every reference of the set is this profile; the plant starts at its first
-// value.
+// columns (named as `columns` says): a step index (0, 1, 2, ...) or a time
+// in seconds (increasing; resampled at the plant's time step by linear
+// interpolation), and the value. Every reference of the set is this
+// profile; the plant starts at its first value. At most kMaxCsvSteps steps,
+// the limit of a generated reference's `steps`: a longer span is an error
+// before anything is allocated.
 class CsvReference : public ReferenceClass {
  public:
+  static constexpr int kMaxCsvSteps = 1000000;
+
   // Throws CsvReferenceError naming the file and line of the first problem.
-  CsvReference(const std::string& path, double time_step);
+  CsvReference(const std::string& path, double time_step, const CsvColumns& columns = {});
 
   std::string name() const override { return "csv"; }
   Reference generate(std::uint64_t seed, std::uint64_t index) const override;

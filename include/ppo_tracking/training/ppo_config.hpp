@@ -26,5 +26,8 @@ struct PpoConfig {
 
 // config/ppo.yaml; ConfigError names the file, line and key.
 PpoConfig loadPpoConfig(const std::string& path);
+// `config` as the YAML loadPpoConfig reads (same keys, from one list),
+// numbers with 17 significant digits so they read back exactly.
+std::string ppoConfigYaml(const PpoConfig& config);
 
 }  // namespace ppo_tracking

@@ -8,8 +8,11 @@
 
 namespace ppo_tracking {
 
+// The largest run index a job may have (run folders run_00 .. run_1000000).
+constexpr int kMaxRunIndex = 1000000;
+
 struct TrainingJob {
-  std::string experiment;  // name in config/experiments/
+  std::string experiment;  // name in config/experiments/ or a YAML path
   std::string argument;    // CPPO, GPPO<N>, RPPO<N>
   int run = 0;
 };
@@ -62,7 +65,8 @@ struct EpisodePlayer {
 };
 EpisodePlayer headlessPlayer();
 
-// Trains or resumes one run to its end and writes its files (used by
+// Trains or resumes one run to its end and writes its files under
+// <results_dir>/<the experiment's name>/<argument>/run_<NN> (used by
 // runSweep, the ROS trainer node and tests).
 void trainRun(const TrainingJob& job, const SweepOptions& options,
               const std::function<void(int episode, const class TrainingRun&)>& after_episode,

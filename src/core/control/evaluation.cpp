@@ -4,8 +4,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include "../io/json_text.hpp"
 #include "ppo_tracking/control/episode_runner.hpp"
-#include "ppo_tracking/io/json_writer.hpp"
 
 namespace ppo_tracking {
 
@@ -52,25 +52,19 @@ std::string resultTableMarkdown(const std::string& experiment, const std::vector
 }
 
 std::string resultTableJson(const std::string& experiment, const std::vector<ResultRow>& rows) {
-  JsonWriter json;
-  json.beginObject().key("experiment").value(experiment).key("rows").beginArray();
+  nlohmann::ordered_json table;
+  table["experiment"] = experiment;
+  table["rows"] = nlohmann::ordered_json::array();
   for (const ResultRow& row : rows) {
     const RewardStatistics s = rewardStatistics(row.rewards);
-    json.beginObject()
-        .key("controller")
-        .value(row.label)
-        .key("runs")
-        .value(row.runs)
-        .key("mean")
-        .value(s.mean)
-        .key("std")
-        .value(s.std)
-        .key("episodic_rewards")
-        .values(row.rewards)
-        .endObject();
+    nlohmann::ordered_json& entry = table["rows"].emplace_back();
+    entry["controller"] = row.label;
+    entry["runs"] = row.runs;
+    entry["mean"] = s.mean;
+    entry["std"] = s.std;
+    entry["episodic_rewards"] = row.rewards;
   }
-  json.endArray().endObject();
-  return json.str();
+  return jsonText(table);
 }
 
 }  // namespace ppo_tracking

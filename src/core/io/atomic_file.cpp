@@ -2,7 +2,9 @@
 
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -30,8 +32,12 @@ void writeFileAtomically(const std::string& path, const std::string& content) {
 }
 
 std::string readFile(const std::string& path) {
+  // An ifstream opens a folder and reads nothing from it.
+  std::error_code ignored;
+  if (std::filesystem::is_directory(path, ignored))
+    throw std::runtime_error(path + ": is a directory, not a file");
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot open file");
+  if (!in) throw std::runtime_error(path + ": cannot open file (" + std::strerror(errno) + ")");
   std::ostringstream buffer;
   buffer << in.rdbuf();
   return buffer.str();

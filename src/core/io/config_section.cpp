@@ -1,13 +1,23 @@
 #include "ppo_tracking/io/config_section.hpp"
 
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
 #include <memory>
+#include <set>
 #include <sstream>
 
+#include "ppo_tracking/io/atomic_file.hpp"
+
 namespace ppo_tracking {
+
+struct ConfigSection::Node {
+  YAML::Node yaml;
+};
 
 Range Range::positive() { return {0.0, std::numeric_limits<double>::infinity(), true}; }
 Range Range::nonNegative() { return {0.0, std::numeric_limits<double>::infinity(), false}; }
@@ -28,30 +38,128 @@ std::string describe(const Range& range) {
   return out.str();
 }
 
+// "file:line:column", 1-based like an editor's.
+std::string at(const std::string& source, const YAML::Mark& mark) {
+  if (mark.is_null()) return source + ":1:1";
+  return source + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
+}
+
+std::string joinPath(const std::string& path, const std::string& key) {
+  return path.empty() ? key : path + "." + key;
+}
+
+const char* describeKind(const YAML::Node& node) {
+  switch (node.Type()) {
+    case YAML::NodeType::Scalar:
+      return "a scalar";
+    case YAML::NodeType::Sequence:
+      return "a sequence";
+    case YAML::NodeType::Map:
+      return "a mapping";
+    default:
+      return "nothing (no value)";
+  }
+}
+
+// yaml-cpp keeps both entries of a repeated key and accepts any node as a
+// key: a config file's keys must be text, each once per mapping.
+void checkKeys(const YAML::Node& node, const std::string& source, int depth) {
+  if (depth > 64) throw ConfigError(at(source, node.Mark()) + ": nested more than 64 levels deep");
+  if (node.IsMap()) {
+    std::set<std::string> seen;
+    for (const auto& entry : node) {
+      if (!entry.first.IsScalar())
+        throw ConfigError(at(source, entry.first.Mark()) + ": a key must be text, not " +
+                          describeKind(entry.first));
+      if (!seen.insert(entry.first.Scalar()).second)
+        throw ConfigError(at(source, entry.first.Mark()) + ": duplicate key '" +
+                          entry.first.Scalar() + "'");
+      checkKeys(entry.second, source, depth + 1);
+    }
+  } else if (node.IsSequence()) {
+    for (const auto& item : node) checkKeys(item, source, depth + 1);
+  }
+}
+
+// The entry `key` of a mapping: its key node (for positions) and value.
+bool findEntry(const YAML::Node& map, const std::string& key, YAML::Node* key_node,
+               YAML::Node* value) {
+  for (const auto& entry : map) {
+    if (entry.first.Scalar() == key) {
+      if (key_node) *key_node = entry.first;
+      if (value) *value = entry.second;
+      return true;
+    }
+  }
+  return false;
+}
+
+double parseNumber(const YAML::Node& node, Range range, const std::string& where) {
+  const std::string& text = node.Scalar();
+  char* end = nullptr;
+  errno = 0;
+  const double value = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(value))
+    throw ConfigError(where + ": expected a finite number, got '" + text + "'");
+  const bool low = range.min_exclusive ? value <= range.min : value < range.min;
+  if (low || value > range.max)
+    throw ConfigError(where + ": value " + text + " out of range, must be " + describe(range));
+  return value;
+}
+
+long parseInteger(const YAML::Node& node, long min, long max, const std::string& where) {
+  const std::string& text = node.Scalar();
+  char* end = nullptr;
+  errno = 0;
+  const long value = std::strtol(text.c_str(), &end, 10);
+  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE)
+    throw ConfigError(where + ": expected an integer, got '" + text + "'");
+  if (value < min || value > max)
+    throw ConfigError(where + ": value " + text + " out of range, must be in [" +
+                      std::to_string(min) + ", " + std::to_string(max) + "]");
+  return value;
+}
+
 }  // namespace
 
-ConfigSection::ConfigSection(std::shared_ptr<const YamlNode> document, std::string source)
-    : ConfigSection(document, *document, std::move(source), "") {}
+ConfigSection::ConfigSection(std::shared_ptr<const Node> node, std::string source, std::string path)
+    : node_(std::move(node)), source_(std::move(source)), path_(std::move(path)) {
+  if (!node_->yaml.IsMap())
+    throw ConfigError(
+        at(source_, node_->yaml.Mark()) + ": " + (path_.empty() ? "document" : path_) +
+        ": expected a mapping, got " +
+        (node_->yaml.IsNull() && path_.empty() ? "an empty document" : describeKind(node_->yaml)));
+}
 
-ConfigSection::ConfigSection(std::shared_ptr<const YamlNode> document, const YamlNode& node,
-                             std::string source, std::string path)
-    : document_(std::move(document)),
-      node_(&node),
-      source_(std::move(source)),
-      path_(std::move(path)) {
-  if (node.kind() != YamlNode::Kind::Mapping)
-    throw ConfigError(source_ + ":" + std::to_string(node.line()) + ": " +
-                      (path_.empty() ? "document" : path_) + ": expected a mapping");
+ConfigSection ConfigSection::parse(const std::string& text, const std::string& source) {
+  // yaml-cpp reads a NUL byte as an escape of the next character.
+  const std::size_t nul = text.find('\0');
+  if (nul != std::string::npos) {
+    const std::size_t line_start = text.rfind('\n', nul);
+    const std::size_t column = line_start == std::string::npos ? nul : nul - line_start - 1;
+    YAML::Mark mark;
+    mark.line = static_cast<int>(std::count(text.begin(), text.begin() + nul, '\n'));
+    mark.column = static_cast<int>(column);
+    throw ConfigError(at(source, mark) + ": NUL byte: a config file must be text");
+  }
+  YAML::Node document;
+  try {
+    document = YAML::Load(text);
+  } catch (const YAML::Exception& error) {
+    throw ConfigError(at(source, error.mark) + ": " + error.msg);
+  }
+  checkKeys(document, source, 0);
+  return ConfigSection(std::make_shared<const Node>(Node{document}), source, "");
 }
 
 ConfigSection ConfigSection::openFile(const std::string& path) {
-  std::shared_ptr<const YamlNode> document;
+  std::string text;
   try {
-    document = std::make_shared<const YamlNode>(loadYamlFile(path));
-  } catch (const YamlError& error) {
+    text = readFile(path);
+  } catch (const std::runtime_error& error) {
     throw ConfigError(error.what());
   }
-  return ConfigSection(document, path);
+  return parse(text, path);
 }
 
 ConfigSection ConfigSection::fromFile(const std::string& path, const std::string& root_key) {
@@ -62,67 +170,48 @@ ConfigSection ConfigSection::fromFile(const std::string& path, const std::string
 }
 
 std::string ConfigSection::where(const std::string& key) const {
-  const YamlNode* value = node_->find(key);
-  const int line = value ? value->line() : node_->line();
-  return source_ + ":" + std::to_string(line) + ": " + (path_.empty() ? key : path_ + "." + key);
+  YAML::Node key_node, value;
+  const bool found = findEntry(node_->yaml, key, &key_node, &value);
+  // A scalar's own position points at the value; anything else at its key.
+  const YAML::Mark mark = !found             ? node_->yaml.Mark()
+                          : value.IsScalar() ? value.Mark()
+                                             : key_node.Mark();
+  return at(source_, mark) + ": " + joinPath(path_, key);
 }
 
 void ConfigSection::fail(const std::string& key, const std::string& what) const {
   throw ConfigError(where(key) + ": " + what);
 }
 
-bool ConfigSection::has(const std::string& key) const { return node_->find(key) != nullptr; }
+bool ConfigSection::has(const std::string& key) const {
+  return findEntry(node_->yaml, key, nullptr, nullptr);
+}
 
 std::vector<std::string> ConfigSection::keys() const {
   std::vector<std::string> names;
-  for (const auto& entry : node_->entries()) names.push_back(entry.first);
+  for (const auto& entry : node_->yaml) names.push_back(entry.first.Scalar());
   return names;
 }
 
-const YamlNode& ConfigSection::require(const std::string& key, YamlNode::Kind kind) {
-  const YamlNode* value = node_->find(key);
-  if (!value) fail(key, "missing key");
+ConfigSection::Node ConfigSection::require(const std::string& key, Kind kind) {
+  YAML::Node value;
+  if (!findEntry(node_->yaml, key, nullptr, &value)) fail(key, "missing key");
   read_.insert(key);
-  if (value->kind() != kind) {
-    static const char* names[] = {"a scalar", "a sequence", "a mapping"};
-    fail(key, std::string("expected ") + names[static_cast<int>(kind)]);
-  }
-  return *value;
-}
-
-double ConfigSection::parseNumber(const YamlNode& node, const std::string& key, Range range) const {
-  const std::string& text = node.scalar();
-  char* end = nullptr;
-  errno = 0;
-  const double value = std::strtod(text.c_str(), &end);
-  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(value))
-    fail(key, "expected a finite number, got '" + text + "'");
-  const bool low = range.min_exclusive ? value <= range.min : value < range.min;
-  if (low || value > range.max)
-    fail(key, "value " + text + " out of range, must be " + describe(range));
-  return value;
-}
-
-long ConfigSection::parseInteger(const YamlNode& node, const std::string& key, long min,
-                                 long max) const {
-  const std::string& text = node.scalar();
-  char* end = nullptr;
-  errno = 0;
-  const long value = std::strtol(text.c_str(), &end, 10);
-  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE)
-    fail(key, "expected an integer, got '" + text + "'");
-  if (value < min || value > max)
-    fail(key, "value " + text + " out of range, must be in [" + std::to_string(min) + ", " +
-                  std::to_string(max) + "]");
-  return value;
+  static const YAML::NodeType::value types[] = {YAML::NodeType::Scalar, YAML::NodeType::Sequence,
+                                                YAML::NodeType::Map};
+  static const char* names[] = {"a scalar", "a sequence", "a mapping"};
+  if (value.Type() != types[static_cast<int>(kind)])
+    fail(key,
+         std::string("expected ") + names[static_cast<int>(kind)] + ", got " + describeKind(value));
+  return Node{value};
 }
 
 double ConfigSection::number(const std::string& key, Range range) {
-  return parseNumber(require(key, YamlNode::Kind::Scalar), key, range);
+  return parseNumber(require(key, Kind::Scalar).yaml, range, where(key));
 }
 
 long ConfigSection::integer(const std::string& key, long min, long max) {
-  return parseInteger(require(key, YamlNode::Kind::Scalar), key, min, max);
+  return parseInteger(require(key, Kind::Scalar).yaml, min, max, where(key));
 }
 
 std::uint64_t ConfigSection::seed(const std::string& key) {
@@ -130,14 +219,14 @@ std::uint64_t ConfigSection::seed(const std::string& key) {
 }
 
 bool ConfigSection::boolean(const std::string& key) {
-  const std::string& text = require(key, YamlNode::Kind::Scalar).scalar();
+  const std::string text = require(key, Kind::Scalar).yaml.Scalar();
   if (text == "true") return true;
   if (text == "false") return false;
   fail(key, "expected true or false, got '" + text + "'");
 }
 
 std::string ConfigSection::text(const std::string& key) {
-  const std::string& value = require(key, YamlNode::Kind::Scalar).scalar();
+  const std::string value = require(key, Kind::Scalar).yaml.Scalar();
   if (value.empty()) fail(key, "expected a non-empty string");
   return value;
 }
@@ -152,40 +241,57 @@ std::string ConfigSection::choice(const std::string& key, const std::vector<std:
   fail(key, "unknown value '" + value + "', expected one of: " + list);
 }
 
-std::vector<double> ConfigSection::numbers(const std::string& key, Range range,
-                                           std::size_t min_count) {
-  const YamlNode& list = require(key, YamlNode::Kind::Sequence);
-  if (list.items().size() < min_count)
-    fail(key, "expected at least " + std::to_string(min_count) + " values");
-  std::vector<double> values;
-  for (const auto& item : list.items()) {
-    if (item.kind() != YamlNode::Kind::Scalar) fail(key, "expected a list of numbers");
-    values.push_back(parseNumber(item, key, range));
+namespace {
+
+// The items of a sequence as scalars; an item's errors point at the item.
+template <typename Value, typename Parse>
+std::vector<Value> parseItems(const YAML::Node& list, std::size_t min_count,
+                              const std::string& source, const std::string& key_path,
+                              const char* expected, Parse parse) {
+  if (list.size() < min_count)
+    throw ConfigError(at(source, list.Mark()) + ": " + key_path + ": expected at least " +
+                      std::to_string(min_count) + " values");
+  std::vector<Value> values;
+  for (const auto& item : list) {
+    const std::string where = at(source, item.Mark()) + ": " + key_path;
+    if (!item.IsScalar()) throw ConfigError(where + ": expected " + expected);
+    values.push_back(parse(item, where));
   }
   return values;
+}
+
+}  // namespace
+
+std::vector<double> ConfigSection::numbers(const std::string& key, Range range,
+                                           std::size_t min_count) {
+  return parseItems<double>(require(key, Kind::Sequence).yaml, min_count, source_,
+                            joinPath(path_, key), "a list of numbers",
+                            [&](const YAML::Node& item, const std::string& where) {
+                              return parseNumber(item, range, where);
+                            });
 }
 
 std::vector<int> ConfigSection::integers(const std::string& key, long min, long max,
                                          std::size_t min_count) {
-  const YamlNode& list = require(key, YamlNode::Kind::Sequence);
-  if (list.items().size() < min_count)
-    fail(key, "expected at least " + std::to_string(min_count) + " values");
-  std::vector<int> values;
-  for (const auto& item : list.items()) {
-    if (item.kind() != YamlNode::Kind::Scalar) fail(key, "expected a list of integers");
-    values.push_back(static_cast<int>(parseInteger(item, key, min, max)));
-  }
-  return values;
+  return parseItems<int>(require(key, Kind::Sequence).yaml, min_count, source_,
+                         joinPath(path_, key), "a list of integers",
+                         [&](const YAML::Node& item, const std::string& where) {
+                           return static_cast<int>(parseInteger(item, min, max, where));
+                         });
 }
 
 ConfigSection ConfigSection::section(const std::string& key) {
-  const YamlNode& value = require(key, YamlNode::Kind::Mapping);
-  return ConfigSection(document_, value, source_, path_.empty() ? key : path_ + "." + key);
+  return ConfigSection(std::make_shared<const Node>(require(key, Kind::Mapping)), source_,
+                       joinPath(path_, key));
 }
 
 void ConfigSection::finish() const {
-  for (const auto& entry : node_->entries())
-    if (!read_.count(entry.first)) fail(entry.first, "unknown key");
+  for (const auto& entry : node_->yaml) {
+    const std::string key = entry.first.Scalar();
+    if (!read_.count(key))
+      throw ConfigError(at(source_, entry.first.Mark()) + ": " + joinPath(path_, key) +
+                        ": unknown key");
+  }
 }
 
 }  // namespace ppo_tracking

@@ -30,7 +30,37 @@ std::string trimmed(std::string s) {
 
 }  // namespace
 
-CsvReference::CsvReference(const std::string& path, double time_step) {
+namespace {
+
+// Whether the header line names the columns `columns` declares; sets
+// `is_time` from it. Throws CsvReferenceError otherwise.
+void checkHeader(const std::string& first, const std::string& value, const CsvColumns& columns,
+                 const std::string& where, bool& is_time) {
+  if (columns.first.empty()) {
+    if ((first == "step" || first == "time") && value == columns.value) {
+      is_time = first == "time";
+      return;
+    }
+    throw CsvReferenceError(where + ": expected header 'step," + columns.value + "' or 'time," +
+                            columns.value + "', got '" + first + "," + value + "'");
+  }
+  if (first != columns.first || value != columns.value)
+    throw CsvReferenceError(where + ": expected header '" + columns.first + "," + columns.value +
+                            "' (the experiment's " +
+                            (columns.first_is_time ? "time_column" : "step_column") +
+                            " and value_column), got '" + first + "," + value + "'");
+  is_time = columns.first_is_time;
+}
+
+std::string seconds(double value) {
+  std::ostringstream out;
+  out << value << " s";
+  return out.str();
+}
+
+}  // namespace
+
+CsvReference::CsvReference(const std::string& path, double time_step, const CsvColumns& columns) {
   std::string text;
   try {
     text = readFile(path);
@@ -40,7 +70,8 @@ CsvReference::CsvReference(const std::string& path, double time_step) {
   std::istringstream in(text);
   std::string line;
   int number = 0;
-  std::string first_column;
+  std::string first_column;  // its header, once read
+  bool is_time = false;
   std::vector<double> keys;
   std::vector<double> values;
   while (std::getline(in, line)) {
@@ -54,31 +85,44 @@ CsvReference::CsvReference(const std::string& path, double time_step) {
     const std::string key = trimmed(line.substr(0, comma));
     const std::string value = trimmed(line.substr(comma + 1));
     if (first_column.empty()) {
-      if ((key != "step" && key != "time") || value != "value")
-        throw CsvReferenceError(where + ": expected header 'step,value' or 'time,value'");
+      checkHeader(key, value, columns, where, is_time);
       first_column = key;
       continue;
     }
     const double k = parseField(key, where, first_column.c_str());
-    const double v = parseField(value, where, "value");
-    if (first_column == "step" && k != static_cast<double>(keys.size()))
+    const double v = parseField(value, where, columns.value.c_str());
+    if (!is_time && k != static_cast<double>(keys.size()))
       throw CsvReferenceError(where + ": step " + key + " out of order, expected " +
                               std::to_string(keys.size()));
-    if (first_column == "time" && !keys.empty() && !(k > keys.back()))
+    if (is_time && !keys.empty() && !(k > keys.back()))
       throw CsvReferenceError(where + ": time " + key + " does not increase");
+    if (!is_time && keys.size() > static_cast<std::size_t>(kMaxCsvSteps))
+      throw CsvReferenceError(where + ": more than " + std::to_string(kMaxCsvSteps) +
+                              " steps, the limit of a reference");
     keys.push_back(k);
     values.push_back(v);
   }
   if (first_column.empty()) throw CsvReferenceError(path + ": no header line");
   if (values.size() < 2) throw CsvReferenceError(path + ": needs at least two rows");
 
-  if (first_column == "step") {
+  if (!is_time) {
     values_ = std::move(values);
     return;
   }
   const double start = keys.front();
-  const int steps = static_cast<int>(std::floor((keys.back() - start) / time_step + 1e-9));
-  if (steps < 1) throw CsvReferenceError(path + ": spans less than one time step");
+  const double span = keys.back() - start;
+  // In double first: a huge span would overflow an int, or ask for
+  // gigabytes before the resampling loop starts.
+  const double step_count = std::floor(span / time_step + 1e-9);
+  if (!(step_count <= kMaxCsvSteps))
+    throw CsvReferenceError(path + ": spans " + seconds(span) + " from " + seconds(start) +
+                            ", more than " + std::to_string(kMaxCsvSteps) + " time steps of " +
+                            seconds(time_step) + " (the limit of a reference)");
+  const int steps = static_cast<int>(step_count);
+  if (steps < 1)
+    throw CsvReferenceError(path + ": spans " + seconds(span) + ", less than one time step (" +
+                            seconds(time_step) + ")");
+  values_.reserve(static_cast<std::size_t>(steps) + 1);
   std::size_t segment = 0;
   for (int k = 0; k <= steps; ++k) {
     const double t = start + k * time_step;

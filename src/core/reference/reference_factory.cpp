@@ -15,7 +15,8 @@ std::unique_ptr<ReferenceClass> makeReferenceClass(const ReferenceConfig& config
   if (config.class_name == "discontinuities")
     return std::make_unique<SquareWaveReference>(spline(), config.min_jumps, config.max_jumps,
                                                  config.jump_amplitude);
-  if (config.class_name == "csv") return std::make_unique<CsvReference>(config.csv_path, time_step);
+  if (config.class_name == "csv")
+    return std::make_unique<CsvReference>(config.csv_path, time_step, config.csv_columns);
   throw std::invalid_argument("unknown reference class '" + config.class_name +
                               "' (smooth, offsets, discontinuities, csv)");
 }

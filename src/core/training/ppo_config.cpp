@@ -1,45 +1,115 @@
 #include "ppo_tracking/training/ppo_config.hpp"
 
+#include <sstream>
+
 #include "ppo_tracking/io/config_section.hpp"
 
 namespace ppo_tracking {
 
+namespace {
+
+// The one list of config/ppo.yaml's keys, with each field and its valid
+// range: loadPpoConfig reads through it, ppoConfigYaml writes through it.
+// `Config` is PpoConfig (reading) or const PpoConfig (writing). The range of
+// replay_buffer_size reads batch_size, which the visitor has filled by then.
+template <typename Visitor, typename Config>
+void visitPpoConfig(Visitor& root, Config& c) {
+  root.section("ppo", [&](auto& ppo) {
+    auto& a = c.agent;
+    ppo.integers("actor_hidden_sizes", a.actor_hidden_sizes, 1, 100000);
+    ppo.integers("critic_hidden_sizes", a.critic_hidden_sizes, 1, 100000);
+    ppo.number("actor_learning_rate", a.actor_learning_rate, Range::positive());
+    ppo.number("critic_learning_rate", a.critic_learning_rate, Range::positive());
+    ppo.integer("batch_size", a.batch_size, 1, 1000000);
+    ppo.integer("replay_buffer_size", a.replay_buffer_size, a.batch_size, 100000000);
+    ppo.number("initial_std", a.initial_std, Range::positive());
+    ppo.number("clip", a.clip, Range::between(0.0, 1.0));
+    ppo.number("target_smoothing", a.target_smoothing, Range::between(0.0, 1.0));
+    ppo.integer("target_update_period", a.target_update_period, 1, 1000000);
+    ppo.number("entropy_coefficient", a.entropy_coefficient, Range::nonNegative());
+    ppo.number("discount", a.discount, Range::between(0.0, 1.0));
+    ppo.number("gae_lambda", a.gae_lambda, Range::between(0.0, 1.0));
+    ppo.number("actor_output_bias", a.actor_output_bias, Range::any());
+  });
+  root.section("training", [&](auto& training) {
+    auto& t = c.training;
+    training.integer("runs", t.runs, 1, 100000);
+    training.integer("episodes", t.episodes, 1, 100000000);
+    training.integer("epochs_per_episode", t.epochs_per_episode, 0, 1000000);
+    training.integer("evaluation_period", t.evaluation_period, 1, 100000000);
+    training.seed("seed", t.seed);
+    training.integer("checkpoint_period", t.checkpoint_period, 1, 100000000);
+    training.integer("progress_period", t.progress_period, 1, 100000000);
+  });
+}
+
+class Reader {
+ public:
+  explicit Reader(ConfigSection& section) : section_(section) {}
+  template <typename Body>
+  void section(const char* key, Body body) {
+    ConfigSection child = section_.section(key);
+    Reader reader(child);
+    body(reader);
+    child.finish();
+  }
+  void integers(const char* key, std::vector<int>& value, long min, long max) {
+    value = section_.integers(key, min, max);
+  }
+  void number(const char* key, double& value, Range range) { value = section_.number(key, range); }
+  void integer(const char* key, int& value, long min, long max) {
+    value = static_cast<int>(section_.integer(key, min, max));
+  }
+  void seed(const char* key, std::uint64_t& value) { value = section_.seed(key); }
+
+ private:
+  ConfigSection& section_;
+};
+
+class Writer {
+ public:
+  Writer(std::ostringstream& out, std::string indent) : out_(out), indent_(std::move(indent)) {}
+  template <typename Body>
+  void section(const char* key, Body body) {
+    out_ << indent_ << key << ":\n";
+    Writer writer(out_, indent_ + "  ");
+    body(writer);
+  }
+  void integers(const char* key, const std::vector<int>& value, long, long) {
+    out_ << indent_ << key << ": [";
+    for (std::size_t i = 0; i < value.size(); ++i) out_ << (i ? ", " : "") << value[i];
+    out_ << "]\n";
+  }
+  void number(const char* key, double value, Range) { line(key, value); }
+  void integer(const char* key, int value, long, long) { line(key, value); }
+  void seed(const char* key, std::uint64_t value) { line(key, value); }
+
+ private:
+  template <typename T>
+  void line(const char* key, T value) {
+    out_ << indent_ << key << ": " << value << "\n";
+  }
+  std::ostringstream& out_;
+  std::string indent_;
+};
+
+}  // namespace
+
 PpoConfig loadPpoConfig(const std::string& path) {
   ConfigSection root = ConfigSection::openFile(path);
-  PpoConfig c;
-
-  ConfigSection ppo = root.section("ppo");
-  PpoHyperParameters& a = c.agent;
-  a.actor_hidden_sizes = ppo.integers("actor_hidden_sizes", 1, 100000);
-  a.critic_hidden_sizes = ppo.integers("critic_hidden_sizes", 1, 100000);
-  a.actor_learning_rate = ppo.number("actor_learning_rate", Range::positive());
-  a.critic_learning_rate = ppo.number("critic_learning_rate", Range::positive());
-  a.batch_size = static_cast<int>(ppo.integer("batch_size", 1, 1000000));
-  a.replay_buffer_size =
-      static_cast<int>(ppo.integer("replay_buffer_size", a.batch_size, 100000000));
-  a.initial_std = ppo.number("initial_std", Range::positive());
-  a.clip = ppo.number("clip", Range::between(0.0, 1.0));
-  a.target_smoothing = ppo.number("target_smoothing", Range::between(0.0, 1.0));
-  a.target_update_period = static_cast<int>(ppo.integer("target_update_period", 1, 1000000));
-  a.entropy_coefficient = ppo.number("entropy_coefficient", Range::nonNegative());
-  a.discount = ppo.number("discount", Range::between(0.0, 1.0));
-  a.gae_lambda = ppo.number("gae_lambda", Range::between(0.0, 1.0));
-  a.actor_output_bias = ppo.number("actor_output_bias", Range::any());
-  ppo.finish();
-
-  ConfigSection training = root.section("training");
-  TrainingProtocol& t = c.training;
-  t.runs = static_cast<int>(training.integer("runs", 1, 100000));
-  t.episodes = static_cast<int>(training.integer("episodes", 1, 100000000));
-  t.epochs_per_episode = static_cast<int>(training.integer("epochs_per_episode", 0, 1000000));
-  t.evaluation_period = static_cast<int>(training.integer("evaluation_period", 1, 100000000));
-  t.seed = training.seed("seed");
-  t.checkpoint_period = static_cast<int>(training.integer("checkpoint_period", 1, 100000000));
-  t.progress_period = static_cast<int>(training.integer("progress_period", 1, 100000000));
-  training.finish();
-
+  PpoConfig config;
+  Reader reader(root);
+  visitPpoConfig(reader, config);
   root.finish();
-  return c;
+  return config;
+}
+
+std::string ppoConfigYaml(const PpoConfig& config) {
+  std::ostringstream out;
+  out.precision(17);
+  Writer writer(out, "");
+  visitPpoConfig(writer, config);
+  return out.str();
 }
 
 }  // namespace ppo_tracking

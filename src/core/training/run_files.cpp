@@ -5,9 +5,9 @@
 #include <filesystem>
 #include <sstream>
 
+#include "../io/json_text.hpp"
 #include "ppo_tracking/control/evaluation.hpp"
 #include "ppo_tracking/io/atomic_file.hpp"
-#include "ppo_tracking/io/json_writer.hpp"
 
 namespace ppo_tracking {
 
@@ -38,74 +38,25 @@ void writeCurve(const std::string& path, const std::vector<CurvePoint>& curve) {
 
 void writeRunSummary(const std::string& path, const RunSummary& s) {
   const RewardStatistics test = rewardStatistics(s.test_rewards);
-  JsonWriter json;
-  json.beginObject()
-      .key("experiment")
-      .value(s.experiment)
-      .key("argument")
-      .value(s.argument)
-      .key("run")
-      .value(s.run)
-      .key("episodes")
-      .value(s.episodes)
-      .key("epochs")
-      .value(s.epochs)
-      .key("untrained_evaluation_reward")
-      .value(s.untrained_evaluation)
-      .key("best_episode")
-      .value(s.best_episode)
-      .key("best_evaluation_reward")
-      .value(s.best_evaluation)
-      .key("seconds")
-      .value(s.seconds)
-      .key("test_mean")
-      .value(test.mean)
-      .key("test_std")
-      .value(test.std)
-      .key("test_rewards")
-      .values(s.test_rewards)
-      .endObject();
-  writeFileAtomically(path, json.str());
+  nlohmann::ordered_json json;
+  json["experiment"] = s.experiment;
+  json["argument"] = s.argument;
+  json["run"] = s.run;
+  json["episodes"] = s.episodes;
+  json["epochs"] = s.epochs;
+  json["untrained_evaluation_reward"] = s.untrained_evaluation;
+  json["best_episode"] = s.best_episode;
+  json["best_evaluation_reward"] = s.best_evaluation;
+  json["seconds"] = s.seconds;
+  json["test_mean"] = test.mean;
+  json["test_std"] = test.std;
+  json["test_rewards"] = s.test_rewards;
+  writeFileAtomically(path, jsonText(json));
 }
 
 std::string describeConfig(const std::string& plant_yaml, const std::string& experiment_yaml,
                            const PpoConfig& config) {
-  const auto list = [](const std::vector<int>& sizes) {
-    std::string text = "[";
-    for (std::size_t i = 0; i < sizes.size(); ++i)
-      text += (i ? ", " : "") + std::to_string(sizes[i]);
-    return text + "]";
-  };
-  const PpoHyperParameters& a = config.agent;
-  const TrainingProtocol& t = config.training;
-  std::ostringstream out;
-  out.precision(17);
-  out << plant_yaml << "\n"
-      << experiment_yaml << "\n"
-      << "ppo:\n"
-      << "  actor_hidden_sizes: " << list(a.actor_hidden_sizes) << "\n"
-      << "  critic_hidden_sizes: " << list(a.critic_hidden_sizes) << "\n"
-      << "  actor_learning_rate: " << a.actor_learning_rate << "\n"
-      << "  critic_learning_rate: " << a.critic_learning_rate << "\n"
-      << "  batch_size: " << a.batch_size << "\n"
-      << "  replay_buffer_size: " << a.replay_buffer_size << "\n"
-      << "  initial_std: " << a.initial_std << "\n"
-      << "  clip: " << a.clip << "\n"
-      << "  target_smoothing: " << a.target_smoothing << "\n"
-      << "  target_update_period: " << a.target_update_period << "\n"
-      << "  entropy_coefficient: " << a.entropy_coefficient << "\n"
-      << "  discount: " << a.discount << "\n"
-      << "  gae_lambda: " << a.gae_lambda << "\n"
-      << "  actor_output_bias: " << a.actor_output_bias << "\n"
-      << "training:\n"
-      << "  runs: " << t.runs << "\n"
-      << "  episodes: " << t.episodes << "\n"
-      << "  epochs_per_episode: " << t.epochs_per_episode << "\n"
-      << "  evaluation_period: " << t.evaluation_period << "\n"
-      << "  seed: " << t.seed << "\n"
-      << "  checkpoint_period: " << t.checkpoint_period << "\n"
-      << "  progress_period: " << t.progress_period << "\n";
-  return out.str();
+  return plant_yaml + "\n" + experiment_yaml + "\n" + ppoConfigYaml(config);
 }
 
 }  // namespace ppo_tracking

@@ -47,16 +47,16 @@ void trainRun(const TrainingJob& job, const SweepOptions& options,
   const Experiment experiment = Experiment::load(options.config_dir, job.experiment);
   const ArgumentLayout layout =
       ArgumentLayout::parse(job.argument, experiment.plant().operating_point);
-  const RunFiles files(runDirectory(options.results_dir, job.experiment, layout.name(), job.run));
+  const RunFiles files(
+      runDirectory(options.results_dir, experiment.name(), layout.name(), job.run));
   if (files.finished()) return;
 
   const auto start = std::chrono::steady_clock::now();
   TrainingRun run(experiment, layout, options.config, job.run);
   if (std::filesystem::exists(files.checkpoint())) run.loadCheckpoint(files.checkpoint());
-  writeFileAtomically(files.config(), describeConfig(readFile(options.config_dir + "/plant.yaml"),
-                                                     readFile(options.config_dir + "/experiments/" +
-                                                              job.experiment + ".yaml"),
-                                                     options.config));
+  writeFileAtomically(files.config(),
+                      describeConfig(readFile(options.config_dir + "/plant.yaml"),
+                                     readFile(experiment.config().source_path), options.config));
   const TrainingProtocol& protocol = options.config.training;
   while (!run.trainingDone()) {
     player.train_episode(run);
@@ -72,7 +72,7 @@ void trainRun(const TrainingJob& job, const SweepOptions& options,
   writeWeightsFile(files.bestWeights(), run.bestWeights());
   writeWeightsFile(files.lastWeights(), run.currentWeights());
   RunSummary summary;
-  summary.experiment = job.experiment;
+  summary.experiment = experiment.name();
   summary.argument = layout.name();
   summary.run = job.run;
   summary.episodes = run.episodesDone();

@@ -1,69 +1,86 @@
 #include "command_line.hpp"
 
-#include "ppo_tracking/io/config_directory.hpp"
-
 #include <cerrno>
 #include <cstdlib>
 #include <iostream>
 #include <sstream>
 
+#include "ppo_tracking/io/config_directory.hpp"
+
 namespace ppo_tracking {
 
-CommandLine::CommandLine(std::string program, std::string summary)
-    : program_(std::move(program)), summary_(std::move(summary)) {}
+namespace {
 
-CommandLine& CommandLine::option(const std::string& name, const std::string& default_value,
-                                 const std::string& help) {
-  options_[name] = {default_value, help, false};
-  order_.push_back(name);
-  return *this;
-}
-
-CommandLine& CommandLine::flag(const std::string& name, const std::string& help) {
-  options_[name] = {"false", help, true};
-  order_.push_back(name);
-  return *this;
-}
-
-bool CommandLine::parse(int argc, char** argv) {
-  for (int i = 1; i < argc; ++i) {
-    std::string arg = argv[i];
-    if (arg == "--help" || arg == "-h") {
-      std::cout << usage();
-      return false;
+// CLI11 takes the token after an option as its value even when it is
+// another option's name: `--output --quiet` would write a file "--quiet".
+void rejectOptionNamesAsValues(const CLI::App& app) {
+  for (const CLI::Option* option : app.get_options()) {
+    for (const std::string& value : option->results()) {
+      if (value.size() < 2 || value[0] != '-') continue;
+      const std::string name = value.substr(0, value.find('='));
+      if (app.get_option_no_throw(name) != nullptr)
+        throw CommandLineError(option->get_name() + ": got the option name '" + name +
+                               "' as its value; give " + option->get_name() + " a value first");
     }
-    if (arg.rfind("--", 0) != 0) throw CommandLineError("unexpected argument '" + arg + "'");
-    std::string name = arg.substr(2);
-    std::string value;
-    const auto equals = name.find('=');
-    const bool inline_value = equals != std::string::npos;
-    if (inline_value) {
-      value = name.substr(equals + 1);
-      name = name.substr(0, equals);
-    }
-    const auto it = options_.find(name);
-    if (it == options_.end()) throw CommandLineError("unknown option --" + name + "\n" + usage());
-    if (it->second.is_flag) {
-      if (inline_value) throw CommandLineError("--" + name + " takes no value");
-      value = "true";
-    } else if (!inline_value) {
-      if (i + 1 >= argc) throw CommandLineError("--" + name + " needs a value");
-      value = argv[++i];
-    }
-    it->second.value = value;
-    given_.insert(name);
   }
-  return true;
 }
 
-std::string CommandLine::text(const std::string& name) const {
-  const auto it = options_.find(name);
-  if (it == options_.end()) throw std::logic_error("undeclared option --" + name);
-  return it->second.value;
+}  // namespace
+
+void parseCommandLine(CLI::App& app, int argc, const char* const* argv) {
+  app.parse(argc, argv);
+  rejectOptionNamesAsValues(app);
 }
 
-int CommandLine::integer(const std::string& name) const {
-  return parseInteger(text(name), "--" + name);
+int runTool(CLI::App& app, int argc, const char* const* argv, const std::function<int()>& body) {
+  const std::string program = app.get_name();
+  try {
+    parseCommandLine(app, argc, argv);
+    return body();
+  } catch (const CLI::CallForHelp& help) {
+    return app.exit(help);
+  } catch (const CLI::ParseError& error) {
+    std::cerr << program << ": error: " << error.what() << "\n"
+              << "Run " << program << " --help for the options.\n";
+    return 2;
+  } catch (const std::exception& error) {
+    std::cerr << program << ": error: " << error.what() << "\n";
+    return 2;
+  }
+}
+
+std::string configDirOrPackage(const std::string& config_dir) {
+  return config_dir.empty() ? packageConfigDir() : config_dir;
+}
+
+std::vector<std::string> splitList(const std::string& text, const std::string& option) {
+  if (text.empty()) throw CommandLineError(option + ": expected a comma-separated list, got ''");
+  std::vector<std::string> items;
+  std::stringstream in(text + ",");  // a trailing comma leaves an empty last item
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    if (item.empty()) throw CommandLineError(option + ": empty item in the list '" + text + "'");
+    items.push_back(item);
+  }
+  return items;
+}
+
+std::vector<std::string> splitOptionalList(const std::string& text, const std::string& option) {
+  return text.empty() ? std::vector<std::string>{} : splitList(text, option);
+}
+
+std::vector<int> parseOracleHorizons(const std::string& text) {
+  std::vector<int> horizons;
+  for (const std::string& item : splitOptionalList(text, "--oracle-horizons")) {
+    const int horizon = parseInteger(item, "--oracle-horizons");
+    if (horizon < 0 || horizon > kMaxOracleHorizon)
+      throw CommandLineError("--oracle-horizons: horizon " + item + " outside 0.." +
+                             std::to_string(kMaxOracleHorizon) +
+                             ": the oracle's time grows with N (N = 50 scores the 100 test "
+                             "references in about 9 s); the paper uses N <= 3");
+    horizons.push_back(horizon);
+  }
+  return horizons;
 }
 
 int parseInteger(const std::string& value, const std::string& what) {
@@ -74,55 +91,6 @@ int parseInteger(const std::string& value, const std::string& what) {
       parsed > 2147483647L)
     throw CommandLineError(what + ": expected an integer, got '" + value + "'");
   return static_cast<int>(parsed);
-}
-
-double CommandLine::number(const std::string& name) const {
-  const std::string value = text(name);
-  char* end = nullptr;
-  errno = 0;
-  const double parsed = std::strtod(value.c_str(), &end);
-  if (value.empty() || *end != '\0' || errno == ERANGE)
-    throw CommandLineError("--" + name + ": expected a number, got '" + value + "'");
-  return parsed;
-}
-
-bool CommandLine::isSet(const std::string& name) const {
-  return given_.count(name) > 0 || text(name) == "true";
-}
-
-std::vector<std::string> CommandLine::list(const std::string& name) const {
-  std::vector<std::string> items;
-  std::stringstream in(text(name));
-  std::string item;
-  while (std::getline(in, item, ','))
-    if (!item.empty()) items.push_back(item);
-  return items;
-}
-
-std::string CommandLine::usage() const {
-  std::ostringstream out;
-  out << "usage: " << program_ << " [options]\n" << summary_ << "\n\noptions:\n";
-  for (const auto& name : order_) {
-    const Option& o = options_.at(name);
-    out << "  --" << name << (o.is_flag ? "" : " VALUE") << "\n      " << o.help;
-    if (!o.is_flag && !o.value.empty()) out << " (default: " << o.value << ")";
-    out << "\n";
-  }
-  return out.str();
-}
-
-std::string CommandLine::configDir() const {
-  const std::string dir = text("config-dir");
-  return dir.empty() ? packageConfigDir() : dir;
-}
-
-int runTool(const std::string& program, const std::function<int()>& body) {
-  try {
-    return body();
-  } catch (const std::exception& error) {
-    std::cerr << program << ": error: " << error.what() << "\n";
-    return 2;
-  }
 }
 
 }  // namespace ppo_tracking

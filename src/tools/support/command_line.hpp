@@ -1,8 +1,8 @@
 #pragma once
 
+#include <CLI/CLI.hpp>
+
 #include <functional>
-#include <map>
-#include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -14,47 +14,32 @@ class CommandLineError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// "--name value" options and "--flag" switches for the headless tools. Each
-// option is declared with its help text and default; unknown options and
-// malformed values are errors naming the option.
-class CommandLine {
- public:
-  CommandLine(std::string program, std::string summary);
+// Parses the command line with CLI11, then runs the tool's body. --help
+// prints every option with its default and returns 0; a parse error, an
+// option name given as another option's value (`--output --quiet`), or any
+// exception of the body prints "<program>: error: ..." on stderr and
+// returns 2.
+int runTool(CLI::App& app, int argc, const char* const* argv, const std::function<int()>& body);
 
-  CommandLine& option(const std::string& name, const std::string& default_value,
-                      const std::string& help);
-  CommandLine& flag(const std::string& name, const std::string& help);
+// Parses only (what runTool does before the body): throws CLI::ParseError
+// (CLI::CallForHelp for --help) or CommandLineError.
+void parseCommandLine(CLI::App& app, int argc, const char* const* argv);
 
-  // Returns false when --help was given (usage is then printed).
-  bool parse(int argc, char** argv);
+// --config-dir's value, or the package's config folder when it is empty.
+std::string configDirOrPackage(const std::string& config_dir);
 
-  std::string text(const std::string& name) const;
-  int integer(const std::string& name) const;
-  double number(const std::string& name) const;
-  bool isSet(const std::string& name) const;
-  std::vector<std::string> list(const std::string& name) const;  // comma-separated
-  // --config-dir, or the package's config folder when it is empty.
-  std::string configDir() const;
-  std::string usage() const;
+// A comma-separated list; an empty list or item is an error naming the
+// option (`--arguments ''`, `--policies a,,b`).
+std::vector<std::string> splitList(const std::string& text, const std::string& option);
+// The same, but empty text is an empty list (an option left out).
+std::vector<std::string> splitOptionalList(const std::string& text, const std::string& option);
 
- private:
-  struct Option {
-    std::string value;
-    std::string help;
-    bool is_flag;
-  };
-  std::string program_;
-  std::string summary_;
-  std::map<std::string, Option> options_;
-  std::vector<std::string> order_;
-  std::set<std::string> given_;
-};
+// The oracle horizons N of a comma-separated list, each in
+// [0, kMaxOracleHorizon]; empty text is no oracle row.
+constexpr int kMaxOracleHorizon = 50;
+std::vector<int> parseOracleHorizons(const std::string& text);
 
 // Parses a whole string as an int; `what` names it in the error.
 int parseInteger(const std::string& text, const std::string& what);
-
-// Runs a tool's body: any exception becomes "<program>: error: ..." on stderr
-// and exit code 2.
-int runTool(const std::string& program, const std::function<int()>& body);
 
 }  // namespace ppo_tracking
