@@ -1,5 +1,7 @@
-# A user's recorded profile from a CSV file ("time,value" or "step,value"),
-# tracked on the nominal plant; every reference of the set is this profile.
+# A user's recorded profile from a CSV file ("time,value" or "step,value";
+# other headers are declared with time_column or step_column, and
+# value_column: see README.md), tracked on the nominal plant; every
+# reference of the set is this profile.
 experiment:
   name: recorded_profile
   reference:

@@ -131,17 +131,39 @@ ConfigSection::ConfigSection(std::shared_ptr<const Node> node, std::string sourc
         (node_->yaml.IsNull() && path_.empty() ? "an empty document" : describeKind(node_->yaml)));
 }
 
-ConfigSection ConfigSection::parse(const std::string& text, const std::string& source) {
-  // yaml-cpp reads a NUL byte as an escape of the next character.
+namespace {
+
+YAML::Mark markAt(const std::string& text, std::size_t offset) {
+  const std::size_t line_start = text.rfind('\n', offset);
+  YAML::Mark mark;
+  mark.line = static_cast<int>(std::count(text.begin(), text.begin() + offset, '\n'));
+  mark.column =
+      static_cast<int>(line_start == std::string::npos ? offset : offset - line_start - 1);
+  return mark;
+}
+
+// What yaml-cpp reports unclearly: a NUL byte (read as an escape of the
+// next character) and a tab in the indentation ("illegal map value").
+void rejectNulAndIndentingTabs(const std::string& text, const std::string& source) {
   const std::size_t nul = text.find('\0');
-  if (nul != std::string::npos) {
-    const std::size_t line_start = text.rfind('\n', nul);
-    const std::size_t column = line_start == std::string::npos ? nul : nul - line_start - 1;
-    YAML::Mark mark;
-    mark.line = static_cast<int>(std::count(text.begin(), text.begin() + nul, '\n'));
-    mark.column = static_cast<int>(column);
-    throw ConfigError(at(source, mark) + ": NUL byte: a config file must be text");
+  if (nul != std::string::npos)
+    throw ConfigError(at(source, markAt(text, nul)) + ": NUL byte: a config file must be text");
+  std::size_t start = 0;
+  while (start < text.size()) {
+    const std::size_t content = text.find_first_not_of(' ', start);
+    if (content != std::string::npos && text[content] == '\t')
+      throw ConfigError(at(source, markAt(text, content)) +
+                        ": tab character in the indentation (indent with spaces)");
+    const std::size_t end = text.find('\n', start);
+    if (end == std::string::npos) break;
+    start = end + 1;
   }
+}
+
+}  // namespace
+
+ConfigSection ConfigSection::parse(const std::string& text, const std::string& source) {
+  rejectNulAndIndentingTabs(text, source);
   YAML::Node document;
   try {
     document = YAML::Load(text);

@@ -10,6 +10,7 @@
 #include "ppo_tracking/control/pi_gain_fit.hpp"
 #include "ppo_tracking/experiment.hpp"
 #include "ppo_tracking/io/config_section.hpp"
+#include "ppo_tracking/training/ppo_config.hpp"
 
 namespace ppo_tracking {
 namespace {
@@ -74,7 +75,7 @@ TEST(Config, ShippedFilesLoad) {
 
 TEST(Config, PlantErrorsNameFileLineAndKey) {
   expectPlantError("  input_inertia: 0.209 ", "  input_inertia: heavy ",
-                   "edited.yaml:4: plant.input_inertia: expected a finite number, got 'heavy'");
+                   "edited.yaml:4:18: plant.input_inertia: expected a finite number, got 'heavy'");
   expectPlantError("  input_inertia: 0.209 ", "  input_inertia: -1 ",
                    "plant.input_inertia: value -1 out of range, must be > 0");
   expectPlantError("  time_step: 0.01", "  time_step: 0", "plant.time_step: value 0 out of range");
@@ -108,18 +109,19 @@ TEST(Config, ExperimentErrorsNameFileLineAndKey) {
   expectExperimentError("test_references: 100", "test_references: 0", "experiment.test_references");
 }
 
-TEST(Config, MalformedYamlIsAnErrorWithLine) {
+TEST(Config, MalformedYamlIsAnErrorWithLineAndColumn) {
   expectPlantError("  input_inertia: 0.209 ", "\tinput_inertia: 0.209 ",
-                   "edited.yaml:4: tab character");
+                   "edited.yaml:4:1: tab character in the indentation");
   expectPlantError("  input_torque: 20.0", "  input_torque: 20.0\n  input_torque: 21.0",
-                   "edited.yaml:8: duplicate key 'input_torque'");
-  expectPlantError("  input_torque: 20.0", "  input_torque 20.0",
-                   "edited.yaml:7: expected 'key: value'");
-  expectPlantError("  input_torque: 20.0", "     input_torque: 20.0", "unexpected indentation");
-  expectPlantError("  input_torque: 20.0", "  input_torque: [20.0", "unterminated flow sequence");
-  expectPlantError("  input_torque: 20.0", "  input_torque: \"20.0", "unterminated quoted string");
+                   "edited.yaml:8:3: duplicate key 'input_torque'");
+  expectPlantError("  input_torque: 20.0", "  input_torque 20.0", "edited.yaml:7:3: end of map");
+  expectPlantError("  input_torque: 20.0", "     input_torque: 20.0",
+                   "edited.yaml:7:6: end of map");
+  expectPlantError("  input_torque: 20.0", "  input_torque: [20.0",
+                   "edited.yaml:8:3: end of sequence flow not found");
+  expectPlantError("  input_torque: 20.0", "  input_torque: \"20.0", "edited.yaml:10:");
   expectPlantError("  input_torque: 20.0", "  input_torque: {a: 1}",
-                   "flow mappings are not supported");
+                   "edited.yaml:7:3: plant.input_torque: expected a scalar, got a mapping");
 }
 
 TEST(Config, MissingOrEmptyFileIsAnError) {
@@ -127,6 +129,21 @@ TEST(Config, MissingOrEmptyFileIsAnError) {
   TemporaryDirectory dir;
   EXPECT_THROW(loadPlantConfig(dir.write("empty.yaml", "# nothing\n")), ConfigError);
   EXPECT_THROW(Experiment::load(testing::configDir(), "no_such_experiment"), std::invalid_argument);
+}
+
+TEST(Config, PpoConfigYamlReadsBackTheSameConfig) {
+  PpoConfig config = loadPpoConfig(testing::configDir() + "/ppo.yaml");
+  config.agent.actor_learning_rate = 1.0 / 3.0;
+  config.agent.critic_hidden_sizes = {7, 5, 3};
+  config.training.seed = 12345678901234ull;
+  TemporaryDirectory dir;
+  const std::string text = ppoConfigYaml(config);
+  const PpoConfig read = loadPpoConfig(dir.write("ppo.yaml", text));
+  EXPECT_EQ(read.agent.actor_learning_rate, config.agent.actor_learning_rate);
+  EXPECT_EQ(read.agent.critic_hidden_sizes, config.agent.critic_hidden_sizes);
+  EXPECT_EQ(read.training.seed, config.training.seed);
+  EXPECT_EQ(ppoConfigYaml(read), text);
+  EXPECT_EQ(text.rfind("ppo:\n  actor_hidden_sizes: [", 0), 0u) << text;
 }
 
 TEST(Config, PiGainsRoundTripAndValidate) {

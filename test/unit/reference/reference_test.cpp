@@ -4,6 +4,8 @@
 #include <set>
 
 #include "../temporary_directory.hpp"
+#include "ppo_tracking/experiment.hpp"
+#include "ppo_tracking/io/config_section.hpp"
 #include "ppo_tracking/reference/cubic_spline.hpp"
 #include "ppo_tracking/reference/reference_classes.hpp"
 
@@ -136,11 +138,12 @@ TEST(CsvReference, ResamplesTimedProfile) {
   EXPECT_NEAR(r.at(5), 205.0, 1e-9);
 }
 
-void expectCsvError(const std::string& content, const std::string& fragment) {
+void expectCsvError(const std::string& content, const std::string& fragment,
+                    const CsvColumns& columns = {}) {
   TemporaryDirectory dir;
   const std::string path = dir.write("bad.csv", content);
   try {
-    CsvReference(path, 0.01);
+    CsvReference(path, 0.01, columns);
     FAIL() << "accepted: " << content;
   } catch (const CsvReferenceError& error) {
     EXPECT_NE(std::string(error.what()).find(fragment), std::string::npos) << error.what();
@@ -160,6 +163,77 @@ TEST(CsvReference, RejectsMalformedFilesWithLineNumber) {
 
 TEST(ReferenceFactory, RejectsUnknownClass) {
   EXPECT_THROW(makeReferenceClass(config("zigzag"), 0.01), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace ppo_tracking
+
+namespace ppo_tracking {
+namespace {
+
+TEST(CsvReference, DeclaredColumnNames) {
+  TemporaryDirectory dir;
+  CsvColumns timed{"time_s", true, "w_ref_rad_s"};
+  const std::string path = dir.write("t.csv", "time_s,w_ref_rad_s\n0.0,200\n0.02,202\n0.05,205\n");
+  const Reference r = CsvReference(path, 0.01, timed).generate(0, 0);
+  ASSERT_EQ(r.steps(), 5);
+  EXPECT_NEAR(r.at(1), 201.0, 1e-9);
+  CsvColumns stepped{"k", false, "speed"};
+  const Reference s =
+      CsvReference(dir.write("s.csv", "k,speed\n0,209\n1,210\n"), 0.01, stepped).generate(0, 0);
+  EXPECT_EQ(s.values(), (std::vector<double>{209, 210}));
+  expectCsvError("time,value\n0,209\n1,210\n",
+                 "bad.csv:1: expected header 'time_s,w_ref_rad_s' (the experiment's time_column "
+                 "and value_column), got 'time,value'",
+                 timed);
+  expectCsvError("k,speed\n0,209\n2,210\n", "bad.csv:3: step 2 out of order", stepped);
+  expectCsvError("k,speed\n0,209\n1,fast\n", "bad.csv:3: speed 'fast'", stepped);
+  CsvColumns value_only{"", true, "rpm"};
+  EXPECT_EQ(CsvReference(dir.write("v.csv", "step,rpm\n0,1\n1,2\n"), 0.01, value_only)
+                .generate(0, 0)
+                .steps(),
+            1);
+  expectCsvError("step,value\n0,1\n1,2\n", "expected header 'step,rpm' or 'time,rpm'", value_only);
+}
+
+TEST(CsvReference, SpanIsBoundedBeforeAllocating) {
+  expectCsvError("time,value\n0,209\n1e7,209\n",
+                 "bad.csv: spans 1e+07 s from 0 s, more than 1000000 time steps of 0.01 s");
+  expectCsvError("time,value\n0,209\n1e308,209\n", "bad.csv: spans 1e+308 s from 0 s");
+  expectCsvError("time,value\n-1e308,209\n1e308,209\n", "spans inf s");
+  expectCsvError("time,value\n0,209\n0.005,209\n",
+                 "bad.csv: spans 0.005 s, less than one time step (0.01 s)");
+  TemporaryDirectory dir;
+  EXPECT_EQ(
+      CsvReference(dir.write("max.csv", "time,value\n0,1\n10000,2\n"), 0.01).generate(0, 0).steps(),
+      CsvReference::kMaxCsvSteps);
+}
+
+TEST(CsvReference, ExperimentDeclaresTheColumns) {
+  TemporaryDirectory dir;
+  dir.write("p.csv", "time_s,w_ref_rad_s\n0,200\n0.03,203\n");
+  const std::string head =
+      "experiment:\n  name: p\n  reference:\n    class: csv\n    csv_path: p.csv\n";
+  const std::string tail =
+      "  reward_beta: 0.0\n  lag:\n    enabled: false\n    cutoff_frequency: 100.0\n"
+      "  seeds:\n    training: 1\n    evaluation: 2\n    test: 3\n"
+      "  training_references: 1\n  test_references: 1\n";
+  const ExperimentConfig c = loadExperimentConfig(dir.write(
+      "p.yaml", head + "    time_column: time_s\n    value_column: w_ref_rad_s\n" + tail));
+  EXPECT_EQ(c.reference.csv_columns.first, "time_s");
+  EXPECT_TRUE(c.reference.csv_columns.first_is_time);
+  EXPECT_EQ(makeReferenceClass(c.reference, 0.01)->generate(0, 0).steps(), 3);
+  try {
+    loadExperimentConfig(
+        dir.write("q.yaml", head + "    time_column: t\n    step_column: k\n" + tail));
+    FAIL() << "accepted time_column and step_column";
+  } catch (const ConfigError& error) {
+    EXPECT_NE(std::string(error.what())
+                  .find("experiment.reference.step_column: give time_column "
+                        "or step_column, not both"),
+              std::string::npos)
+        << error.what();
+  }
 }
 
 }  // namespace
