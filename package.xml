@@ -23,17 +23,16 @@
   <depend>libceres-dev</depend>
   <depend>yaml-cpp</depend>
   <depend>nlohmann-json-dev</depend>
-  <build_depend>libcli11-dev</build_depend>
+  <build_depend>cli11</build_depend>
 
   <exec_depend>roslaunch</exec_depend>
   <exec_depend>rosbag</exec_depend>
   <exec_depend>python3</exec_depend>
-  <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
-  <exec_depend>python3-yaml</exec_depend>
 
   <test_depend>roslaunch</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>
   <test_depend>gtest</test_depend>
+  <test_depend>python3-yaml</test_depend>
 </package>
