@@ -11,6 +11,10 @@ add_test(NAME python_result_scripts
          COMMAND /usr/bin/python3 -m unittest discover -s ${PROJECT_SOURCE_DIR}/scripts
                  -p "test_*.py")
 
+# The package's catkin hygiene: no catkin_lint warning or error (notices
+# aside; the build folder of the README's workspace is not part of it).
+add_test(NAME catkin_lint COMMAND catkin_lint -W1 --strict --skip-path build ${PROJECT_SOURCE_DIR})
+
 # Every launch file resolves, with every node it starts: experiment.launch in
 # each controller and mode includes all of launch/; bench/ros_bench.launch in
 # each bench.
