@@ -48,6 +48,18 @@ TEST(CommandLine, DefaultsAndValues) {
   EXPECT_EQ(parsed<EvaluateOptions>({}).oracle_horizons, "1");
 }
 
+TEST(CommandLine, HelpListsEveryOptionWithItsDefault) {
+  CLI::App app{"", "train"};
+  TrainOptions options;
+  declareOptions(app, options);
+  const std::string help = app.help();
+  for (const char* expected :
+       {"--experiment TEXT=smooth", "--arguments TEXT=RPPO1", "--plan", "--runs", "--first-run",
+        "--episodes", "--shard TEXT=1/1", "--jobs INT:POSITIVE=1", "--config-dir",
+        "--ppo-config", "--results TEXT=results"})
+    EXPECT_NE(help.find(expected), std::string::npos) << expected << " in\n" << help;
+}
+
 TEST(CommandLine, OptionNameAsValueIsAnError) {
   EXPECT_EQ(parseError<FitPiGainsOptions>({"--output", "--quiet"}),
             "--output: got the option name '--quiet' as its value; give --output a value first");
