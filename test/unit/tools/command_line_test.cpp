@@ -55,8 +55,8 @@ TEST(CommandLine, HelpListsEveryOptionWithItsDefault) {
   const std::string help = app.help();
   for (const char* expected :
        {"--experiment TEXT=smooth", "--arguments TEXT=RPPO1", "--plan", "--runs", "--first-run",
-        "--episodes", "--shard TEXT=1/1", "--jobs INT:POSITIVE=1", "--config-dir",
-        "--ppo-config", "--results TEXT=results"})
+        "--episodes", "--shard TEXT=1/1", "--jobs INT:POSITIVE=1", "--config-dir", "--ppo-config",
+        "--results TEXT=results"})
     EXPECT_NE(help.find(expected), std::string::npos) << expected << " in\n" << help;
 }
 
