@@ -44,14 +44,21 @@ run "ROS_MASTER_URI=http://localhost:$port roslaunch -p $port ppo_tracking exper
   >"$prefix/launch.log" 2>&1 || { tail -30 "$prefix/launch.log"; fail "roslaunch failed"; }
 [ -f "$results/smooth/ros_oracle.json" ] || { tail -30 "$prefix/launch.log"; fail "no results JSON"; }
 grep -q '"oracle1"' "$results/smooth/ros_oracle.json" || fail "results JSON has no oracle1 row"
-info=$(run "rosbag info --yaml --key=topics $results/smooth/ros_oracle.bag")
-echo "$info" | grep -q "/shaft_speeds" || fail "bag has no /shaft_speeds: $info"
-speeds=$(echo "$info" | /usr/bin/python3 -c '
-import sys, yaml
-topics = {t["topic"]: t["messages"] for t in yaml.safe_load(sys.stdin)}
-print(topics.get("/shaft_speeds", 0))')
-# 3 episodes of 100 steps plus each reset state.
-[ "$speeds" -ge 300 ] || fail "bag holds $speeds shaft_speeds messages, expected >= 300"
+# Read the bag back: every episode's reset state and the first two episodes
+# whole (101 states each). The last states of the last episode may be cut
+# off: roslaunch stops the recorder as soon as the evaluator is done.
+counts=$(run "/usr/bin/python3 -c '
+import collections, rosbag
+steps = collections.Counter()
+with rosbag.Bag(\"$results/smooth/ros_oracle.bag\") as bag:
+    for _, message, _ in bag.read_messages(topics=[\"/shaft_speeds\"]):
+        steps[message.episode] += 1
+print(\" \".join(str(steps[e]) for e in sorted(steps)))
+'") || fail "cannot read the bag"
+read -r first second third rest <<<"$counts"
+[ "$first" = 101 ] && [ "$second" = 101 ] && [ "${third:-0}" -ge 1 ] && [ -z "$rest" ] ||
+  fail "bag holds $counts shaft_speeds messages per episode, expected 101 101 >=1"
+speeds=$((first + second + third))
 echo "roslaunch from the install: results JSON and a bag of $speeds shaft_speeds messages"
 
 # A downstream package: find_package(catkin REQUIRED COMPONENTS ppo_tracking).
