@@ -2,10 +2,12 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "ppo_tracking/control/argument.hpp"
+#include "ppo_tracking/plant/domain_randomisation.hpp"
 #include "ppo_tracking/plant/drive_train.hpp"
 #include "ppo_tracking/plant/plant_disturbance.hpp"
 #include "ppo_tracking/plant/tracking_environment.hpp"
@@ -33,6 +35,7 @@ struct ExperimentConfig {
   ExperimentSeeds seeds;
   int training_references = 2000;
   int test_references = 100;
+  std::optional<DomainRandomisation> randomisation;  // robust training only
 };
 
 // Loaders validate every key (ConfigError names file, line and key).

@@ -7,6 +7,33 @@
 
 namespace ppo_tracking {
 
+namespace {
+
+// [low, high] within `range`.
+Interval interval(ConfigSection& section, const std::string& key, Range range) {
+  const std::vector<double> values = section.numbers(key, range, 2);
+  if (values.size() != 2 || values[0] > values[1])
+    section.fail(key, "expected [low, high] with low <= high");
+  return {values[0], values[1]};
+}
+
+DomainRandomisation loadRandomisation(ConfigSection& section) {
+  DomainRandomisation r;
+  r.seed = section.seed("seed");
+  if (section.has("input_inertia_scale"))
+    r.input_inertia_scale = interval(section, "input_inertia_scale", Range::positive());
+  if (section.has("output_damping_scale"))
+    r.output_damping_scale = interval(section, "output_damping_scale", Range::positive());
+  if (section.has("measurement_noise"))
+    r.measurement_noise = interval(section, "measurement_noise", Range::nonNegative());
+  if (section.has("capacity_limit"))
+    r.capacity_limit = interval(section, "capacity_limit", Range::positive());
+  section.finish();
+  return r;
+}
+
+}  // namespace
+
 PlantConfig loadPlantConfig(const std::string& path) {
   ConfigSection plant = ConfigSection::fromFile(path, "plant");
   PlantConfig c;
@@ -22,6 +49,7 @@ PlantConfig loadPlantConfig(const std::string& path) {
   c.operating_point.input_speed = operating_point.number("input_speed", Range::any());
   c.operating_point.output_speed = operating_point.number("output_speed", Range::any());
   operating_point.finish();
+  c.operating_point.transmission_ratio = d.transmission_ratio;
   plant.finish();
   return c;
 }
@@ -68,6 +96,13 @@ ExperimentConfig loadExperimentConfig(const std::string& path) {
 
   c.training_references = static_cast<int>(experiment.integer("training_references", 1, 1000000));
   c.test_references = static_cast<int>(experiment.integer("test_references", 1, 1000000));
+  if (experiment.has("randomisation")) {
+    ConfigSection randomisation = experiment.section("randomisation");
+    c.randomisation = loadRandomisation(randomisation);
+    const std::uint64_t s = c.randomisation->seed;
+    if (s == c.seeds.training || s == c.seeds.evaluation || s == c.seeds.test)
+      randomisation.fail("seed", "must differ from the training, evaluation and test seeds");
+  }
   experiment.finish();
   return c;
 }

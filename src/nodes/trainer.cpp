@@ -43,6 +43,17 @@ SweepOptions sweepParameters(const ParameterReader& parameters) {
   return options;
 }
 
+// The graph plays every episode on its one plant node, so an experiment that
+// randomises the plant per episode is trained headless (train) only.
+int testReferenceCount(const ParameterReader& parameters) {
+  const Experiment experiment = loadExperimentParameter(parameters);
+  if (experiment.config().randomisation)
+    parameters.fail("experiment", experiment.name() +
+                                      " randomises the plant per episode: train it with the "
+                                      "headless train tool");
+  return experiment.config().test_references;
+}
+
 }  // namespace
 
 TrainerNode::TrainerNode(ros::NodeHandle& handle, ros::NodeHandle& private_handle)
@@ -51,7 +62,7 @@ TrainerNode::TrainerNode(ros::NodeHandle& handle, ros::NodeHandle& private_handl
 TrainerNode::TrainerNode(ros::NodeHandle& handle, const ParameterReader& parameters)
     : job_(jobParameters(parameters)),
       options_(sweepParameters(parameters)),
-      test_references_(loadExperimentParameter(parameters).config().test_references),
+      test_references_(testReferenceCount(parameters)),
       start_timeout_(parameters.seconds("start_timeout", 60.0)),
       client_(handle, ros::WallDuration(parameters.seconds("episode_timeout", 10.0)),
               /*collect_transitions=*/true),

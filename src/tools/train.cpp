@@ -42,9 +42,12 @@ int main(int argc, char** argv) {
     CommandLine cli("train",
                     "Trains PPO runs of the paper's protocol. Finished runs are skipped, "
                     "interrupted runs resume from their checkpoint.");
-    cli.option("experiment", "smooth", "experiment name (ignored with --plan paper)")
-        .option("arguments", "RPPO1", "comma-separated argument layouts: CPPO, GPPO<N>, RPPO<N>")
-        .option("plan", "", "'paper': every row of the paper's three tables")
+    cli.option("experiment", "smooth", "experiment name (ignored with --plan)")
+        .option("arguments", "RPPO1",
+                "comma-separated argument layouts: CPPO, GPPO<N>, RPPO<N>, SPPO<N>")
+        .option("plan", "",
+                "'paper': every row of the paper's three tables; 'beyond': the rows beyond "
+                "the paper (SPPO, robust training)")
         .option("runs", "", "runs per row (default: training.runs of the PPO config)")
         .option("first-run", "0", "index of the first run")
         .option("episodes", "", "episodes per run (default: training.episodes)")
@@ -69,10 +72,12 @@ int main(int argc, char** argv) {
       throw CommandLineError("--runs, --episodes and --jobs must be >= 1");
 
     std::vector<TrainingJob> jobs;
-    if (cli.text("plan") == "paper") {
-      jobs = paperPlan(runs);
-    } else if (!cli.text("plan").empty()) {
-      throw CommandLineError("--plan: unknown plan '" + cli.text("plan") + "' (paper)");
+    if (!cli.text("plan").empty()) {
+      try {
+        jobs = plan(cli.text("plan"), runs);
+      } catch (const std::invalid_argument& e) {
+        throw CommandLineError(std::string("--plan: ") + e.what());
+      }
     } else {
       for (int run = 0; run < runs; ++run)
         for (const std::string& argument : cli.list("arguments"))

@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace ppo_tracking {
@@ -54,7 +55,13 @@ class BinaryReader {
   // Checks magic, version, length and checksum of `content` (named `name` in
   // errors) and reads its payload.
   BinaryReader(const std::string& content, const char (&magic)[9], std::uint32_t version,
-               std::string name);
+               std::string name)
+      : BinaryReader(content, magic, version, version, std::move(name)) {}
+  // Accepts any version from `oldest` to `newest`; version() says which.
+  BinaryReader(const std::string& content, const char (&magic)[9], std::uint32_t oldest,
+               std::uint32_t newest, std::string name);
+
+  std::uint32_t version() const { return version_; }
 
   template <typename T>
   T get() {
@@ -89,6 +96,7 @@ class BinaryReader {
   const char* take(std::size_t bytes);
 
   std::string name_;
+  std::uint32_t version_ = 0;
   std::string payload_;
   std::size_t offset_ = 0;
 };

@@ -49,11 +49,12 @@ class WeightsFileError : public std::runtime_error {
 
 // Binary, little-endian, versioned:
 //   "PPOTRKWT" | u32 version | u64 payload bytes | payload | u64 FNV-1a-64 of payload
-//   payload: i32 argument kind, i32 horizon, f64 centring (input, output speed),
-//            actor network, f32 log std, critic network;
+//   payload: i32 argument kind, i32 horizon, f64 centring (input, output speed,
+//            transmission ratio), actor network, f32 log std, critic network;
 //   network: i32 layers, per layer (i32 inputs, i32 outputs, i32 activation),
 //            u64 parameter count, f32 parameters (Mlp::parameters() order).
-constexpr std::uint32_t kWeightsFileVersion = 1;
+// Version 1 (still read) had no transmission ratio and no SPPO kind.
+constexpr std::uint32_t kWeightsFileVersion = 2;
 
 // Written atomically (temporary file, then rename). Throws std::runtime_error.
 void writeWeightsFile(const std::string& path, const PolicyWeights& weights);

@@ -26,7 +26,10 @@ struct CurvePoint {
 // layout: per episode a fresh training reference, K exploring steps into the
 // replay buffer, then the update epochs; every n-th episode the mean action
 // is scored on the run's evaluation reference and the best actor is kept.
-// Everything a run draws comes from (training.seed, run).
+// Everything a run draws comes from (training.seed, run); with the
+// experiment's domain randomisation each training episode is played on a
+// plant drawn from (randomisation.seed, run, episode), evaluation and test
+// on the nominal plant.
 class TrainingRun {
  public:
   TrainingRun(const Experiment& experiment, ArgumentLayout layout, const PpoConfig& config,
@@ -42,7 +45,8 @@ class TrainingRun {
   long epochs() const { return agent_.epochs(); }
   const ArgumentLayout& layout() const { return layout_; }
 
-  // Plays one episode headless: the parts below, acting in-process.
+  // Plays one episode headless: the parts below, acting in-process (the
+  // parts alone play on the nominal plant: no domain randomisation).
   void trainEpisode();
 
   // The same episode in parts, for a trainer whose policy acts elsewhere

@@ -10,7 +10,7 @@ namespace ppo_tracking {
 
 struct TrainingJob {
   std::string experiment;  // name in config/experiments/
-  std::string argument;    // CPPO, GPPO<N>, RPPO<N>
+  std::string argument;    // CPPO, GPPO<N>, RPPO<N>, SPPO<N>
   int run = 0;
 };
 
@@ -18,6 +18,14 @@ struct TrainingJob {
 // GPPO1, GPPO3, RPPO1, RPPO3 on discontinuities; CPPO, GPPO1, RPPO1 on
 // offsets; `runs` runs each.
 std::vector<TrainingJob> paperPlan(int runs);
+
+// Beyond the paper: the slip-residual argument (SPPO1 on smooth references
+// and offsets, SPPO3 on discontinuities) and robust training (RPPO1 on
+// smooth_robust, RPPO3 on discontinuities_robust); `runs` runs each.
+std::vector<TrainingJob> beyondPlan(int runs);
+
+// "paper" or "beyond", in run-major order; throws std::invalid_argument.
+std::vector<TrainingJob> plan(const std::string& name, int runs);
 
 // Jobs i, i + n, i + 2n, ... of the list (shard "i/n", 1-based i).
 std::vector<TrainingJob> selectShard(const std::vector<TrainingJob>& jobs, int shard, int shards);

@@ -19,14 +19,17 @@ ArgumentLayout ArgumentLayout::parse(const std::string& name, ArgumentCentring c
                  [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
   const auto bad = [&name] {
     return std::invalid_argument("unknown argument '" + name +
-                                 "': expected CPPO, GPPO<N> or RPPO<N> (N >= 0)");
+                                 "': expected CPPO, GPPO<N>, RPPO<N> or SPPO<N> (N >= 0)");
   };
   if (upper == "CPPO") return ArgumentLayout(ArgumentKind::Current, 0, centring);
-  if (upper.size() < 5 || (upper.compare(0, 4, "GPPO") != 0 && upper.compare(0, 4, "RPPO") != 0))
-    throw bad();
+  const std::string prefix = upper.substr(0, 4);
+  const ArgumentKind kind = prefix == "GPPO"   ? ArgumentKind::Global
+                            : prefix == "RPPO" ? ArgumentKind::Residual
+                            : prefix == "SPPO" ? ArgumentKind::SlipResidual
+                                               : ArgumentKind::Current;
+  if (upper.size() < 5 || kind == ArgumentKind::Current) throw bad();
   const std::string digits = upper.substr(4);
   if (digits.size() > 6 || !std::all_of(digits.begin(), digits.end(), ::isdigit)) throw bad();
-  const ArgumentKind kind = upper[0] == 'G' ? ArgumentKind::Global : ArgumentKind::Residual;
   return ArgumentLayout(kind, std::stoi(digits), centring);
 }
 
@@ -37,6 +40,7 @@ int ArgumentLayout::dimension() const {
     case ArgumentKind::Global:
       return 3 + horizon_;
     case ArgumentKind::Residual:
+    case ArgumentKind::SlipResidual:
       return 2 + horizon_;
   }
   return 0;
@@ -52,6 +56,8 @@ std::string argumentName(ArgumentKind kind, int horizon) {
       return "GPPO" + std::to_string(horizon);
     case ArgumentKind::Residual:
       return "RPPO" + std::to_string(horizon);
+    case ArgumentKind::SlipResidual:
+      return "SPPO" + std::to_string(horizon);
   }
   return "argument kind " + std::to_string(static_cast<int>(kind));
 }

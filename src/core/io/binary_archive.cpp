@@ -30,8 +30,8 @@ std::string BinaryWriter::frame(const char (&magic)[9], std::uint32_t version) c
   return header.bytes_ + bytes_ + trailer.bytes_;
 }
 
-BinaryReader::BinaryReader(const std::string& content, const char (&magic)[9],
-                           std::uint32_t version, std::string name)
+BinaryReader::BinaryReader(const std::string& content, const char (&magic)[9], std::uint32_t oldest,
+                           std::uint32_t newest, std::string name)
     : name_(std::move(name)) {
   using Reason = BinaryFormatError::Reason;
   const std::size_t compared = std::min(content.size(), kMagicBytes);
@@ -45,10 +45,14 @@ BinaryReader::BinaryReader(const std::string& content, const char (&magic)[9],
   std::memcpy(&stored_version, content.data() + kMagicBytes, sizeof stored_version);
   std::memcpy(&payload_bytes, content.data() + kMagicBytes + sizeof stored_version,
               sizeof payload_bytes);
-  if (stored_version != version)
-    throw BinaryFormatError(Reason::UnsupportedVersion,
-                            name_ + ": format version " + std::to_string(stored_version) +
-                                ", this build reads version " + std::to_string(version));
+  if (stored_version < oldest || stored_version > newest)
+    throw BinaryFormatError(
+        Reason::UnsupportedVersion,
+        name_ + ": format version " + std::to_string(stored_version) + ", this build reads " +
+            (oldest == newest
+                 ? "version " + std::to_string(newest)
+                 : "versions " + std::to_string(oldest) + " to " + std::to_string(newest)));
+  version_ = stored_version;
   const std::size_t available = content.size() - kHeaderBytes;
   if (available < sizeof(std::uint64_t) || payload_bytes > available - sizeof(std::uint64_t))
     throw BinaryFormatError(

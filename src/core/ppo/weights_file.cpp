@@ -87,16 +87,19 @@ Reason reasonOf(BinaryFormatError::Reason reason) {
 }
 
 PolicyWeights parseWeights(const std::string& content, const std::string& source) {
-  BinaryReader in(content, kMagic, kWeightsFileVersion, source);
+  BinaryReader in(content, kMagic, 1, kWeightsFileVersion, source);
   const std::int32_t kind = in.get<std::int32_t>();
+  // Version 1 knew the paper's three kinds and no transmission ratio.
+  const auto newest_kind = in.version() == 1 ? ArgumentKind::Residual : ArgumentKind::SlipResidual;
   if (kind < static_cast<std::int32_t>(ArgumentKind::Current) ||
-      kind > static_cast<std::int32_t>(ArgumentKind::Residual))
+      kind > static_cast<std::int32_t>(newest_kind))
     in.fail("unknown argument kind " + std::to_string(kind));
   const std::int32_t horizon = in.get<std::int32_t>();
   if (horizon < 0) in.fail("negative horizon");
   ArgumentCentring centring;
   centring.input_speed = in.get<double>();
   centring.output_speed = in.get<double>();
+  if (in.version() >= 2) centring.transmission_ratio = in.get<double>();
   Mlp<float> actor = getNetwork(in, "actor");
   const float log_std = in.get<float>();
   Mlp<float> critic = getNetwork(in, "critic");
@@ -121,6 +124,7 @@ std::string encodeWeights(const PolicyWeights& weights) {
   out.put<std::int32_t>(weights.horizon);
   out.put<double>(weights.centring.input_speed);
   out.put<double>(weights.centring.output_speed);
+  out.put<double>(weights.centring.transmission_ratio);
   putNetwork(out, weights.actor);
   out.put<float>(weights.log_std);
   putNetwork(out, weights.critic);

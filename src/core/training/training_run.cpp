@@ -38,6 +38,10 @@ void TrainingRun::buildArgument(TrackingEnvironment& environment, Eigen::VectorX
 }
 
 void TrainingRun::trainEpisode() {
+  if (const auto& randomisation = experiment_.config().randomisation) {
+    const EpisodePlant plant = randomisation->draw(run_, episodes_done_);
+    environment_ = experiment_.makeEnvironment(plant.disturbance, plant.noise_seed);
+  }
   environment_.reset(nextTrainingReference());
   buildArgument(environment_, argument_);
   double episodic_reward = 0.0;

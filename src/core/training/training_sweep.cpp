@@ -15,17 +15,41 @@
 
 namespace ppo_tracking {
 
-std::vector<TrainingJob> paperPlan(int runs) {
-  const std::vector<std::pair<std::string, std::vector<std::string>>> rows = {
-      {"smooth", {"CPPO", "GPPO1", "RPPO1"}},
-      {"discontinuities", {"CPPO", "GPPO1", "GPPO3", "RPPO1", "RPPO3"}},
-      {"offsets", {"CPPO", "GPPO1", "RPPO1"}}};
+namespace {
+
+using PlanRows = std::vector<std::pair<std::string, std::vector<std::string>>>;
+
+// Run-major order: every row gets its first runs before any row gets more.
+std::vector<TrainingJob> runMajor(const PlanRows& rows, int runs) {
   std::vector<TrainingJob> jobs;
-  // Run-major order: every row gets its first runs before any row gets more.
   for (int run = 0; run < runs; ++run)
     for (const auto& [experiment, arguments] : rows)
       for (const auto& argument : arguments) jobs.push_back({experiment, argument, run});
   return jobs;
+}
+
+}  // namespace
+
+std::vector<TrainingJob> paperPlan(int runs) {
+  return runMajor({{"smooth", {"CPPO", "GPPO1", "RPPO1"}},
+                   {"discontinuities", {"CPPO", "GPPO1", "GPPO3", "RPPO1", "RPPO3"}},
+                   {"offsets", {"CPPO", "GPPO1", "RPPO1"}}},
+                  runs);
+}
+
+std::vector<TrainingJob> beyondPlan(int runs) {
+  return runMajor({{"smooth", {"SPPO1"}},
+                   {"offsets", {"SPPO1"}},
+                   {"discontinuities", {"SPPO3"}},
+                   {"smooth_robust", {"RPPO1"}},
+                   {"discontinuities_robust", {"RPPO3"}}},
+                  runs);
+}
+
+std::vector<TrainingJob> plan(const std::string& name, int runs) {
+  if (name == "paper") return paperPlan(runs);
+  if (name == "beyond") return beyondPlan(runs);
+  throw std::invalid_argument("unknown plan '" + name + "' (paper, beyond)");
 }
 
 std::vector<TrainingJob> selectShard(const std::vector<TrainingJob>& jobs, int shard, int shards) {

@@ -2,10 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <fstream>
 
 #include "../temporary_directory.hpp"
 #include "ppo_tracking/io/atomic_file.hpp"
+#include "ppo_tracking/io/binary_archive.hpp"
 
 namespace ppo_tracking {
 namespace {
@@ -18,7 +20,7 @@ PolicyWeights sampleWeights() {
   PolicyWeights weights{
       ArgumentKind::Residual,
       3,
-      ArgumentCentring{209.0, 10.0},
+      ArgumentCentring{209.0, 10.0, 9.5},
       Mlp<float>(MlpShape::tanhHidden(dimension, {12, 7}, 1, Activation::Relu)),
       std::log(10.0f),
       Mlp<float>(MlpShape::tanhHidden(dimension, {9, 6}, 1, Activation::NegativeRelu))};
@@ -57,6 +59,7 @@ TEST_F(WeightsFileTest, RoundTripIsBitwise) {
   EXPECT_EQ(read.horizon, 3);
   EXPECT_EQ(read.centring.input_speed, 209.0);
   EXPECT_EQ(read.centring.output_speed, 10.0);
+  EXPECT_EQ(read.centring.transmission_ratio, 9.5);
   EXPECT_EQ(read.actor.shape(), weights_.actor.shape());
   EXPECT_EQ(read.critic.shape(), weights_.critic.shape());
   EXPECT_EQ(read.actor.parameters(), weights_.actor.parameters());
@@ -93,6 +96,36 @@ TEST_F(WeightsFileTest, WrongMagicAndVersionAreRecognised) {
   EXPECT_EQ(reasonOfReading(directory_.path("missing.bin")), Reason::Unreadable);
 }
 
+// A version 1 file: the same payload without the transmission ratio.
+std::string versionOne(const std::string& content, std::int32_t kind) {
+  const std::size_t header = 8 + 4 + 8;
+  std::string payload = content.substr(header, content.size() - header - 8);
+  payload.erase(4 + 4 + 8 + 8, 8);
+  std::memcpy(payload.data(), &kind, sizeof kind);
+  std::string framed = content.substr(0, 8);
+  const std::uint32_t version = 1;
+  const std::uint64_t size = payload.size();
+  const std::uint64_t checksum = fnv1a64(payload.data(), payload.size());
+  framed.append(reinterpret_cast<const char*>(&version), sizeof version);
+  framed.append(reinterpret_cast<const char*>(&size), sizeof size);
+  framed += payload;
+  framed.append(reinterpret_cast<const char*>(&checksum), sizeof checksum);
+  return framed;
+}
+
+TEST_F(WeightsFileTest, VersionOneFilesOfThePapersKindsAreStillRead) {
+  const std::string content = readFile(path_);
+  rewrite(versionOne(content, static_cast<std::int32_t>(ArgumentKind::Residual)));
+  const PolicyWeights read = readWeightsFile(path_);
+  EXPECT_EQ(read.argument_kind, ArgumentKind::Residual);
+  EXPECT_EQ(read.centring.output_speed, 10.0);
+  EXPECT_EQ(read.actor.parameters(), weights_.actor.parameters());
+  EXPECT_EQ(read.critic.parameters(), weights_.critic.parameters());
+  // SPPO came with version 2.
+  rewrite(versionOne(content, static_cast<std::int32_t>(ArgumentKind::SlipResidual)));
+  EXPECT_EQ(reasonOfReading(path_), Reason::Malformed);
+}
+
 TEST_F(WeightsFileTest, WrongArgumentOrShapeIsAMismatchSayingWhich) {
   EXPECT_NO_THROW(readWeightsFile(path_, WeightsExpectation{ArgumentKind::Residual, 3, 5, {}, {}}));
   try {
@@ -114,6 +147,7 @@ TEST(ArgumentNameTest, NamesFollowThePaper) {
   EXPECT_EQ(argumentName(ArgumentKind::Current, 0), "CPPO");
   EXPECT_EQ(argumentName(ArgumentKind::Global, 3), "GPPO3");
   EXPECT_EQ(argumentName(ArgumentKind::Residual, 1), "RPPO1");
+  EXPECT_EQ(argumentName(ArgumentKind::SlipResidual, 3), "SPPO3");
 }
 
 }  // namespace

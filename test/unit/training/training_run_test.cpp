@@ -96,6 +96,29 @@ TEST(TrainingRun, ResumedFromCheckpointEndsExactlyLikeAnUninterruptedRun) {
   EXPECT_EQ(straight.testRewards(), resumed.testRewards());
 }
 
+TEST(TrainingRun, RandomisedTrainingPlaysOtherPlantsButEvaluatesOnTheNominalOne) {
+  const Experiment nominal = smooth();
+  const Experiment robust = Experiment::load(testing::configDir(), "smooth_robust");
+  const PpoConfig config = tinyConfig();
+  TrainingRun a(nominal, layout(nominal, "RPPO1"), config, 2);
+  TrainingRun b(robust, layout(robust, "RPPO1"), config, 2);
+  EXPECT_EQ(a.untrainedEvaluation(), b.untrainedEvaluation());
+  a.trainEpisode();
+  b.trainEpisode();
+  EXPECT_NE(a.curve()[0].training_reward, b.curve()[0].training_reward);
+
+  TemporaryDirectory dir;
+  TrainingRun straight(robust, layout(robust, "SPPO1"), config, 1);
+  for (int i = 0; i < 6; ++i) straight.trainEpisode();
+  TrainingRun first(robust, layout(robust, "SPPO1"), config, 1);
+  for (int i = 0; i < 3; ++i) first.trainEpisode();
+  first.saveCheckpoint(dir.path("checkpoint.bin"));
+  TrainingRun resumed(robust, layout(robust, "SPPO1"), config, 1);
+  resumed.loadCheckpoint(dir.path("checkpoint.bin"));
+  for (int i = 0; i < 3; ++i) resumed.trainEpisode();
+  expectSameRun(straight, resumed);
+}
+
 TEST(TrainingRun, CheckpointOfAnotherLayoutOrDamagedFileIsRejected) {
   const Experiment e = smooth();
   const PpoConfig config = tinyConfig();
@@ -164,6 +187,19 @@ TEST(TrainingSweep, PaperPlanAndShards) {
   EXPECT_EQ(selectShard(jobs, 2, 4)[0].argument, jobs[1].argument);
   EXPECT_THROW(selectShard(jobs, 0, 4), std::invalid_argument);
   EXPECT_THROW(selectShard(jobs, 5, 4), std::invalid_argument);
+}
+
+TEST(TrainingSweep, BeyondPlanIsRunMajorOverItsFiveRows) {
+  const auto jobs = plan("beyond", 15);
+  ASSERT_EQ(jobs.size(), 5u * 15u);
+  EXPECT_EQ(jobs[0].experiment, "smooth");
+  EXPECT_EQ(jobs[0].argument, "SPPO1");
+  EXPECT_EQ(jobs[2].argument, "SPPO3");
+  EXPECT_EQ(jobs[4].experiment, "discontinuities_robust");
+  EXPECT_EQ(jobs[4].run, 0);
+  EXPECT_EQ(jobs[5].run, 1);
+  EXPECT_EQ(plan("paper", 2).size(), paperPlan(2).size());
+  EXPECT_THROW(plan("other", 2), std::invalid_argument);
 }
 
 }  // namespace
