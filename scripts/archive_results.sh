@@ -4,7 +4,7 @@
 # restore_results.sh): per run test.json, curve.csv and config.yaml; the best
 # actors of the first STUDY_RUNS (5) runs of every row, which the
 # generalisation and robustness studies pool (about 1 MB each, so not all 15);
-# the PI gains, PI/oracle tables, traces and both studies.
+# the PI gains (every form), PI/oracle tables, traces and the studies.
 set -eo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 results=${RESULTS:-$root/results}
@@ -12,7 +12,7 @@ archive=$root/docs/results
 study_runs=${STUDY_RUNS:-5}
 
 mkdir -p "$archive/runs" "$archive/policies"
-for e in smooth discontinuities offsets; do
+for e in smooth discontinuities offsets smooth_robust discontinuities_robust; do
   [ -d "$results/$e" ] || continue
   for run in "$results/$e"/*/run_*; do
     [ -f "$run/test.json" ] || continue
@@ -25,8 +25,8 @@ for e in smooth discontinuities offsets; do
       cp "$run/best.weights" "$archive/policies/${e}_${argument}_$(basename "$run").weights"
     fi
   done
-  for f in pi_gains.yaml evaluation.json trace.csv; do
-    [ -f "$results/$e/$f" ] && mkdir -p "$archive/runs/$e" && cp "$results/$e/$f" "$archive/runs/$e/"
+  for f in "$results/$e"/pi_gains*.yaml "$results/$e"/evaluation.json "$results/$e"/trace.csv; do
+    [ -f "$f" ] && mkdir -p "$archive/runs/$e" && cp "$f" "$archive/runs/$e/"
   done
 done
 for study in generalisation robustness; do

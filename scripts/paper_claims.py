@@ -13,6 +13,7 @@ from result_statistics import mann_whitney_greater, mean_std
 
 SIGNIFICANCE = 0.05
 TEN_FOLD_THRESHOLD = 5.0
+PI_ROWS = ("PI", "PI+1")
 
 
 def _row(rows, controller):
@@ -123,11 +124,13 @@ def claims_section(summary, results):
     e = _compare(summary.get("offsets", []), "RPPO1", "GPPO1")
     if e:
         lines.append(_evidence_line("residual beats global with offsets", "offsets", e))
-    for experiment, arguments in previews.items():
-        for argument in arguments:
-            e = _compare(summary.get(experiment, []), argument, "PI")
-            if e:
-                lines.append(_evidence_line("PPO with preview beats PI", experiment, e))
+    # PI is the package's causal PI; PI+1 the paper's form, whose error sees r_k+1.
+    for pi in PI_ROWS:
+        for experiment, arguments in previews.items():
+            for argument in arguments:
+                e = _compare(summary.get(experiment, []), argument, pi)
+                if e:
+                    lines.append(_evidence_line(f"PPO with preview beats {pi}", experiment, e))
 
     diverged = {key: _divergences(results, *key) for key in
                 (("offsets", "GPPO1"), ("offsets", "RPPO1"), ("smooth", "GPPO1"))}
@@ -139,15 +142,25 @@ def claims_section(summary, results):
         lines.append(f"| GPPO1 is unstable with offsets | diverged training runs: {counts} | | | "
                      f"**{'holds' if unstable else 'does not hold'}** |")
 
-    for experiment in previews:
-        rows = summary.get(experiment, [])
-        pi = _row(rows, "PI")
-        ppo = [r for r in rows if r["controller"] in ["CPPO"] + previews[experiment]]
-        if not pi or not ppo:
-            continue
-        widest = max(ppo, key=_coefficient_of_variation)
-        pi_cv, ppo_cv = _coefficient_of_variation(pi), _coefficient_of_variation(widest)
-        lines.append(f"| PI's spread is large | {experiment}: std/\\|mean\\| over test episodes, "
-                     f"PI {pi_cv:.2f} vs widest PPO row ({widest['controller']}) {ppo_cv:.2f} | | | "
-                     f"**{'holds' if pi_cv > 2 * ppo_cv else 'does not hold'}** |")
+    for name in PI_ROWS:
+        for experiment in previews:
+            rows = summary.get(experiment, [])
+            pi = _row(rows, name)
+            ppo = [r for r in rows if r["controller"] in ["CPPO"] + previews[experiment]]
+            if not pi or not ppo:
+                continue
+            widest = max(ppo, key=_coefficient_of_variation)
+            pi_cv, ppo_cv = _coefficient_of_variation(pi), _coefficient_of_variation(widest)
+            lines.append(f"| {name}'s spread is large | {experiment}: std/\\|mean\\| over test "
+                         f"episodes, {name} {pi_cv:.2f} vs widest PPO row "
+                         f"({widest['controller']}) {ppo_cv:.2f} | | | "
+                         f"**{'holds' if pi_cv > 2 * ppo_cv else 'does not hold'}** |")
+
+    # Beyond the paper: the shift-invariant slip residual against the residual.
+    for experiment, (slip, residual) in (("smooth", ("SPPO1", "RPPO1")),
+                                         ("offsets", ("SPPO1", "RPPO1")),
+                                         ("discontinuities", ("SPPO3", "RPPO3"))):
+        e = _compare(summary.get(experiment, []), slip, residual)
+        if e:
+            lines.append(_evidence_line("beyond: slip residual beats residual", experiment, e))
     return "\n".join(lines) + "\n"

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Reproduces the paper's evaluation end to end (see docs/reproduction.md):
-# PI fits, the 11 PPO rows x RUNS runs, PI and oracle rows, tracking traces,
+# PI fits, the 11 PPO rows x RUNS runs and the 5 rows beyond the paper (SPPO,
+# robust training), PI, PI+1 and oracle rows, tracking traces,
 # the generalisation matrix, the robustness study, then tables and figures
 # in docs/results/. Resumable: finished runs are skipped.
 #   RUNS (15), JOBS (nproc), SHARD (1/1), EPISODES (from config/ppo.yaml),
@@ -21,15 +22,26 @@ bin="$root/build/.ws/devel/lib/ppo_tracking"
 cd "$root"
 
 RESULTS="$results" "$root/scripts/restore_results.sh"
+# PI gains per experiment: the causal PI (pi_gains.yaml), the paper's form
+# PI+1 (error on r_k+1), and both with K_I >= 0 (*_nonnegative.yaml).
+fit() {  # experiment output [fit_pi_gains options]
+  local e=$1 out=$2; shift 2
+  [ -f "$results/$e/$out" ] ||
+    "$bin/fit_pi_gains" --experiment "$e" --quiet --output "$results/$e/$out" "$@"
+}
 for e in "${experiments[@]}"; do
-  [ -f "$results/$e/pi_gains.yaml" ] ||
-    "$bin/fit_pi_gains" --experiment "$e" --quiet --output "$results/$e/pi_gains.yaml"
+  fit "$e" pi_gains.yaml
+  fit "$e" pi_gains_next.yaml --error-reference next
+  fit "$e" pi_gains_nonnegative.yaml --nonnegative-integral
+  fit "$e" pi_gains_next_nonnegative.yaml --error-reference next --nonnegative-integral
 done
 
 episodes=()
 [ -n "$EPISODES" ] && episodes=(--episodes "$EPISODES")
-"$bin/train" --plan paper --runs "$runs" --jobs "$jobs" --shard "$shard" \
-  --results "$results" "${episodes[@]}"
+for plan in paper beyond; do  # beyond: SPPO and robust training (PROTOCOL.md)
+  "$bin/train" --plan "$plan" --runs "$runs" --jobs "$jobs" --shard "$shard" \
+    --results "$results" "${episodes[@]}"
+done
 [ "$shard" = "1/1" ] || { echo "shard $shard done; merge results/ and run once more without SHARD"; exit 0; }
 
 # The best actors of every row of an experiment as LABEL=FILE, one label per
@@ -49,9 +61,9 @@ policies() {  # experiment runs [label suffix]
 
 for e in "${experiments[@]}"; do
   horizons=0,1; [ "$e" = discontinuities ] && horizons=0,1,3
-  "$bin/evaluate" --experiment "$e" --pi-gains "$results/$e/pi_gains.yaml" \
+  "$bin/evaluate" --experiment "$e" --pi-gains "$results/$e/pi_gains.yaml,$results/$e/pi_gains_next.yaml" \
     --oracle-horizons "$horizons" --output "$results/$e/evaluation.json" >/dev/null
-  "$bin/trace" --experiment "$e" --reference 0 --pi-gains "$results/$e/pi_gains.yaml" \
+  "$bin/trace" --experiment "$e" --reference 0 --pi-gains "$results/$e/pi_gains.yaml,$results/$e/pi_gains_next.yaml" \
     --policies "$(policies "$e" 1)" --output "$results/$e/trace.csv" >/dev/null
 done
 
@@ -69,10 +81,14 @@ for tested in "${experiments[@]}" "$root/config/experiments/recorded_profile.yam
     --output "$results/generalisation/$name.json" >/dev/null
 done
 
-# Robustness: everything trained nominal, scored on disturbed plants.
+# Robustness: everything trained nominal, and the robust-trained rows
+# (<experiment>_robust, labelled ARGUMENT-robust), scored on disturbed plants.
 for e in "${experiments[@]}"; do
-  "$bin/evaluate" --experiment "$e" --pi-gains "$results/$e/pi_gains.yaml" \
-    --oracle-horizons 1,3 --policies "$(policies "$e" "$study_runs")" \
+  p=$(policies "$e" "$study_runs")
+  robust=$(policies "${e}_robust" "$study_runs" -robust)
+  [ -n "$robust" ] && p="$p,$robust"
+  "$bin/evaluate" --experiment "$e" --pi-gains "$results/$e/pi_gains.yaml,$results/$e/pi_gains_next.yaml" \
+    --oracle-horizons 1,3 --policies "$p" \
     --robustness "$root/config/robustness.yaml" --output "$results/robustness/$e.json" >/dev/null
 done
 

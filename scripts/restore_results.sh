@@ -12,8 +12,8 @@ cp -rn "$archive/runs/." "$results/"
 for weights in "$archive/policies"/*.weights; do
   [ -f "$weights" ] || continue
   name=$(basename "$weights" .weights)  # <experiment>_<ARGUMENT>_run_NN
-  experiment=${name%%_*} rest=${name#*_}
-  target="$results/$experiment/${rest%%_run_*}/run_${rest##*_run_}/best.weights"
+  head=${name%_run_*}                    # experiment names may hold '_', arguments do not
+  target="$results/${head%_*}/${head##*_}/run_${name##*_run_}/best.weights"
   [ -f "$target" ] || { mkdir -p "$(dirname "$target")"; cp "$weights" "$target"; }
 done
 echo "restored $(find "$results" -name test.json | wc -l) finished runs into $results"

@@ -35,7 +35,10 @@ PAPER = {
     "offsets": {"CPPO": (-0.377, 0.091), "GPPO1": (-0.102, 0.089), "RPPO1": (-0.031, 0.018),
                 "PI": (-0.069, 1.541)},
 }
-ORDER = ["CPPO", "GPPO1", "GPPO3", "RPPO1", "RPPO3"]
+ORDER = ["CPPO", "GPPO1", "GPPO3", "RPPO1", "RPPO3", "SPPO1", "SPPO3"]
+# The paper's experiments, then the robust-training ones (beyond the paper:
+# the same test references, training on randomised plants).
+EXPERIMENTS = ["smooth", "discontinuities", "offsets", "smooth_robust", "discontinuities_robust"]
 
 
 def write_atomically(path, text):
@@ -289,7 +292,8 @@ def robustness_matrices(results):
     for path in sorted(glob.glob(os.path.join(results, "robustness", "*.json"))):
         experiment = os.path.splitext(os.path.basename(path))[0]
         table = Matrix(f"Robustness on {experiment}: mean (std) episodic reward, "
-                       "controllers designed/trained on the nominal plant (runs pooled)",
+                       "controllers designed/trained on the nominal plant, *-robust rows trained "
+                       "on randomised plants (runs pooled)",
                        f"{experiment}_robustness")
         for row in read_rows(path, "controller", "mean", "std", "runs"):
             controller, scenario = row["controller"].split(" @ ", 1)
@@ -305,7 +309,7 @@ def main():
     args = parser.parse_args()
 
     sections, summary, rows_by_experiment = [], {}, {}
-    for experiment in ["smooth", "discontinuities", "offsets"]:
+    for experiment in EXPERIMENTS:
         experiment_dir = os.path.join(args.results, experiment)
         if not os.path.isdir(experiment_dir):
             continue

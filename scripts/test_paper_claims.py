@@ -11,7 +11,7 @@ import paper_claims as claims  # noqa: E402
 def row(controller, run_means, per_run=2):
     rewards = [m for m in run_means for _ in range(per_run)]
     return {"controller": controller, "runs": len(run_means), "rewards": rewards,
-            "run_means": run_means, "deterministic": controller == "PI"}
+            "run_means": run_means, "deterministic": controller.startswith("PI")}
 
 
 class DivergenceTest(unittest.TestCase):
@@ -60,6 +60,13 @@ class VerdictTest(unittest.TestCase):
                                                            "offsets: GPPO1"))
         self.assertIn("better on average, not in every run",
                       self.line(text, "PPO with preview beats PI", "offsets: GPPO1"))
+
+    def test_preview_rows_are_checked_against_both_pi_forms(self):
+        text = self.section({"smooth": [row("RPPO1", [-0.02, -0.03]), row("PI", [-0.1]),
+                                        row("PI+1", [-0.001])]})
+        self.assertIn("**holds**", self.line(text, "PPO with preview beats PI", "smooth: RPPO1"))
+        self.assertIn("**does not hold**",
+                      self.line(text, "PPO with preview beats PI+1", "smooth: RPPO1"))
 
 
 if __name__ == "__main__":

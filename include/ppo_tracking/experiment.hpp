@@ -59,6 +59,9 @@ class Experiment {
 
   Reference trainingReference(int episode) const;
   Reference evaluationReference(int run) const;
+  // `count` evaluation references of run `run`: (evaluation, run) for one,
+  // else (evaluation, run * count + i), disjoint between runs.
+  std::vector<Reference> evaluationReferences(int run, int count) const;
   std::vector<Reference> trainingReferences() const;
   std::vector<Reference> testReferences() const;
   TrackingEnvironment makeEnvironment() const;

@@ -130,6 +130,14 @@ Reference Experiment::evaluationReference(int run) const {
   return references_->generate(config_.seeds.evaluation, run);
 }
 
+std::vector<Reference> Experiment::evaluationReferences(int run, int count) const {
+  if (count == 1) return {evaluationReference(run)};
+  std::vector<Reference> references;
+  for (int i = 0; i < count; ++i)
+    references.push_back(references_->generate(config_.seeds.evaluation, run * count + i));
+  return references;
+}
+
 std::vector<Reference> Experiment::trainingReferences() const {
   return generateReferences(*references_, config_.seeds.training, config_.training_references);
 }

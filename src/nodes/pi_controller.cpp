@@ -35,6 +35,17 @@ PiGains loadOrFitGains(const ParameterReader& parameters, const Experiment& expe
   }
 }
 
+// The horizon the loop asks for, known before a missing file is fitted (a
+// fitted file holds the causal form); a bad file is reported by
+// loadOrFitGains.
+int gainsFileHorizon(const ParameterReader& parameters) {
+  try {
+    return loadPiGains(parameters.text("gains_file")).form.horizon();
+  } catch (const std::exception&) {
+    return 0;
+  }
+}
+
 }  // namespace
 
 PiControllerNode::PiControllerNode(ros::NodeHandle& handle, ros::NodeHandle& private_handle)
@@ -44,12 +55,13 @@ PiControllerNode::PiControllerNode(ros::NodeHandle& handle, ros::NodeHandle& pri
 PiControllerNode::PiControllerNode(ros::NodeHandle& handle, ros::NodeHandle& private_handle,
                                    const ParameterReader& parameters, const Experiment& experiment)
     : plant_(experiment.plant().drive_train),
-      loop_(handle, private_handle, parameters, /*horizon=*/0,
+      loop_(handle, private_handle, parameters, gainsFileHorizon(parameters),
             [this]() -> Controller* { return &controllerForEpisode(); }),
       gains_(loadOrFitGains(parameters, experiment)),
       set_gains_(
           private_handle.advertiseService("set_pi_gains", &PiControllerNode::setGains, this)) {
-  ROS_INFO("PI gains K_P = %.6g, K_I = %.6g", gains_.proportional, gains_.integral);
+  ROS_INFO("%s gains K_P = %.6g, K_I = %.6g", gains_.form.name().c_str(), gains_.proportional,
+           gains_.integral);
 }
 
 Controller& PiControllerNode::controllerForEpisode() {
@@ -69,7 +81,8 @@ bool PiControllerNode::setGains(SetPiGains::Request& request, SetPiGains::Respon
     response.message = "invalid gains " + gains + ": both must be finite";
     return true;
   }
-  gains_ = {request.proportional, request.integral};
+  gains_.proportional = request.proportional;  // the form stays the file's
+  gains_.integral = request.integral;
   response.ok = true;
   response.message = "gains " + gains + " apply from the next episode on";
   ROS_INFO("%s", response.message.c_str());

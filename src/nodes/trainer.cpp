@@ -39,6 +39,10 @@ SweepOptions sweepParameters(const ParameterReader& parameters) {
     parameters.fail("ppo_config", e.what());
   }
   TrainingProtocol& protocol = options.config.training;
+  if (protocol.evaluation_references != 1)
+    parameters.fail("ppo_config",
+                    "training.evaluation_references must be 1 for the ROS trainer "
+                    "(several evaluation references: the headless train tool)");
   protocol.episodes = parameters.integer("episodes", 1, 100000000, protocol.episodes);
   return options;
 }

@@ -22,7 +22,9 @@ int main(int argc, char** argv) {
     cli.option("experiment", "smooth", "experiment name or YAML path (its test references)")
         .option("config-dir", "",
                 "folder with plant.yaml and experiments/ (default: the package's config)")
-        .option("pi-gains", "", "PI gains YAML from fit_pi_gains (no PI row when empty)")
+        .option("pi-gains", "",
+                "comma-separated PI gains YAMLs from fit_pi_gains, one PI row each (none when "
+                "empty)")
         .option("oracle-horizons", "1", "comma-separated preview horizons N of the oracle rows")
         .option(
             "policies", "",
@@ -39,7 +41,7 @@ int main(int argc, char** argv) {
     for (const std::string& horizon : cli.list("oracle-horizons"))
       horizons.push_back(parseInteger(horizon, "--oracle-horizons"));
     std::vector<NamedController> controllers =
-        makeControllers(experiment, cli.text("pi-gains"), horizons, cli.list("policies"));
+        makeControllers(experiment, cli.list("pi-gains"), horizons, cli.list("policies"));
 
     std::vector<PlantDisturbance> scenarios{PlantDisturbance{}};
     std::uint64_t noise_seed = 0;

@@ -17,7 +17,7 @@ int main(int argc, char** argv) {
         .option("config-dir", "",
                 "folder with plant.yaml and experiments/ (default: the package's config)")
         .option("reference", "0", "index of the test reference")
-        .option("pi-gains", "", "PI gains YAML (no PI column when empty)")
+        .option("pi-gains", "", "comma-separated PI gains YAMLs, one PI column each")
         .option("oracle-horizons", "", "comma-separated oracle horizons")
         .option("policies", "", "comma-separated LABEL=WEIGHTS or WEIGHTS")
         .option("output", "", "CSV to write (default: results/<experiment>/trace.csv)");
@@ -33,7 +33,7 @@ int main(int argc, char** argv) {
     for (const std::string& h : cli.list("oracle-horizons"))
       horizons.push_back(parseInteger(h, "--oracle-horizons"));
     std::vector<NamedController> controllers =
-        makeControllers(experiment, cli.text("pi-gains"), horizons, cli.list("policies"));
+        makeControllers(experiment, cli.list("pi-gains"), horizons, cli.list("policies"));
 
     TrackingEnvironment environment = experiment.makeEnvironment();
     std::vector<Trajectory> trajectories;

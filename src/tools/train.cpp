@@ -51,6 +51,9 @@ int main(int argc, char** argv) {
         .option("runs", "", "runs per row (default: training.runs of the PPO config)")
         .option("first-run", "0", "index of the first run")
         .option("episodes", "", "episodes per run (default: training.episodes)")
+        .option("evaluation-references", "",
+                "evaluation references the best actor is chosen by (default: "
+                "training.evaluation_references, 1 as in the paper)")
         .option("shard", "1/1", "i/n: train jobs i, i+n, i+2n, ... of the list")
         .option("jobs", "1", "runs trained in parallel (one thread each)")
         .option("config-dir", "",
@@ -67,9 +70,12 @@ int main(int argc, char** argv) {
         cli.text("ppo-config").empty() ? options.config_dir + "/ppo.yaml" : cli.text("ppo-config");
     options.config = loadPpoConfig(ppo_path);
     if (!cli.text("episodes").empty()) options.config.training.episodes = cli.integer("episodes");
+    if (!cli.text("evaluation-references").empty())
+      options.config.training.evaluation_references = cli.integer("evaluation-references");
     const int runs = cli.text("runs").empty() ? options.config.training.runs : cli.integer("runs");
-    if (runs < 1 || options.config.training.episodes < 1 || options.jobs < 1)
-      throw CommandLineError("--runs, --episodes and --jobs must be >= 1");
+    if (runs < 1 || options.config.training.episodes < 1 || options.jobs < 1 ||
+        options.config.training.evaluation_references < 1)
+      throw CommandLineError("--runs, --episodes, --jobs and --evaluation-references must be >= 1");
 
     std::vector<TrainingJob> jobs;
     if (!cli.text("plan").empty()) {

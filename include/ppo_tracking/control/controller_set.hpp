@@ -14,11 +14,12 @@ struct NamedController {
   std::unique_ptr<Controller> controller;
 };
 
-// The rows the evaluation tools compare, in this order: PI (when a gains
-// file is given), one preview oracle per horizon, then saved policies given
-// as "LABEL=WEIGHTS" or "WEIGHTS" (labelled by their argument layout).
+// The rows the evaluation tools compare, in this order: one PI per gains
+// file (labelled by its form: PI, PI+1, ...), one preview oracle per
+// horizon, then saved policies given as "LABEL=WEIGHTS" or "WEIGHTS"
+// (labelled by their argument layout).
 std::vector<NamedController> makeControllers(const Experiment& experiment,
-                                             const std::string& pi_gains_path,
+                                             const std::vector<std::string>& pi_gains_paths,
                                              const std::vector<int>& oracle_horizons,
                                              const std::vector<std::string>& policies);
 

@@ -14,6 +14,9 @@ struct TrainingProtocol {
   int episodes = 2000;
   int epochs_per_episode = 100;
   int evaluation_period = 10;
+  // Evaluation references the best actor is chosen by (their mean reward);
+  // the paper has one per run (optional key, default 1).
+  int evaluation_references = 1;
   std::uint64_t seed = 1;
   int checkpoint_period = 100;
   int progress_period = 100;

@@ -25,7 +25,8 @@ struct CurvePoint {
 // One independent run of the paper's simulation procedure for one argument
 // layout: per episode a fresh training reference, K exploring steps into the
 // replay buffer, then the update epochs; every n-th episode the mean action
-// is scored on the run's evaluation reference and the best actor is kept.
+// is scored on the run's evaluation reference (the mean over several with
+// training.evaluation_references > 1) and the best actor is kept.
 // Everything a run draws comes from (training.seed, run); with the
 // experiment's domain randomisation each training episode is played on a
 // plant drawn from (randomisation.seed, run, episode), evaluation and test
@@ -66,6 +67,9 @@ class TrainingRun {
 
   // Episodic reward of the mean action of the current actor on `reference`.
   double evaluate(const Reference& reference);
+  // The evaluation that chooses the best actor: evaluate() on the run's
+  // evaluation reference, or the mean over its evaluation references.
+  double evaluationReward();
 
   // The best actor (and its critic) so far, and the current ones.
   PolicyWeights bestWeights() const { return best_; }

@@ -7,15 +7,16 @@
 namespace ppo_tracking {
 
 std::vector<NamedController> makeControllers(const Experiment& experiment,
-                                             const std::string& pi_gains_path,
+                                             const std::vector<std::string>& pi_gains_paths,
                                              const std::vector<int>& oracle_horizons,
                                              const std::vector<std::string>& policies) {
   const DriveTrainParameters& plant = experiment.plant().drive_train;
   std::vector<NamedController> controllers;
-  if (!pi_gains_path.empty())
-    controllers.push_back(
-        {"PI", std::make_unique<PiController>(loadPiGains(pi_gains_path), plant.input_torque,
-                                              plant.time_step)});
+  for (const std::string& path : pi_gains_paths) {
+    auto pi =
+        std::make_unique<PiController>(loadPiGains(path), plant.input_torque, plant.time_step);
+    controllers.push_back({pi->name(), std::move(pi)});
+  }
   for (const int horizon : oracle_horizons) {
     auto oracle = std::make_unique<PreviewOracle>(plant, experiment.config().lag,
                                                   experiment.config().reward_beta, horizon);

@@ -9,8 +9,14 @@
 
 namespace ppo_tracking {
 
+std::string PiForm::name() const {
+  return std::string(error_reference == PiErrorReference::Next ? "PI+1" : "PI") +
+         (conditional_integration ? " (CI)" : "");
+}
+
 PiController::PiController(PiGains gains, double input_torque, double time_step)
-    : gains_(gains), law_(gains.proportional, gains.integral, input_torque, time_step) {}
+    : gains_(gains),
+      law_(gains.proportional, gains.integral, input_torque, time_step, gains.form) {}
 
 void writePiGains(const std::string& path, const std::string& experiment, const PiGains& gains,
                   double cost) {
@@ -21,6 +27,10 @@ void writePiGains(const std::string& path, const std::string& experiment, const 
       << "  experiment: " << experiment << "\n"
       << "  proportional: " << gains.proportional << "\n"
       << "  integral: " << gains.integral << "\n"
+      << "  error_reference: "
+      << (gains.form.error_reference == PiErrorReference::Next ? "next" : "current") << "\n"
+      << "  conditional_integration: " << (gains.form.conditional_integration ? "true" : "false")
+      << "\n"
       << "  mean_training_cost: " << cost << "\n";
   writeFileAtomically(path, out.str());
 }
@@ -32,6 +42,12 @@ PiGains loadPiGains(const std::string& path) {
   // Any finite gains: the unconstrained fit may find a negative K_I.
   gains.proportional = section.number("proportional", Range::any());
   gains.integral = section.number("integral", Range::any());
+  if (section.has("error_reference"))
+    gains.form.error_reference = section.choice("error_reference", {"current", "next"}) == "next"
+                                     ? PiErrorReference::Next
+                                     : PiErrorReference::Current;
+  if (section.has("conditional_integration"))
+    gains.form.conditional_integration = section.boolean("conditional_integration");
   section.number("mean_training_cost", Range::any());
   section.finish();
   return gains;

@@ -25,6 +25,7 @@ PiFitConfig loadPiFitConfig(const std::string& path) {
   c.integral_max = fit.number("integral_max", Range::between(c.integral_min, 1e6));
   c.integral_points = static_cast<int>(fit.integer("integral_points", 2, 10000));
   c.max_iterations = static_cast<int>(fit.integer("max_iterations", 1, 100000));
+  if (fit.has("nonnegative_integral")) c.nonnegative_integral = fit.boolean("nonnegative_integral");
   fit.finish();
   return c;
 }
@@ -34,22 +35,24 @@ namespace {
 // Mean over references of the negative episodic reward of PI(K_P, K_I).
 class PiEpisodesCost {
  public:
-  PiEpisodesCost(const Experiment& experiment, const std::vector<Reference>& references)
-      : experiment_(experiment), references_(references) {}
+  PiEpisodesCost(const Experiment& experiment, const std::vector<Reference>& references,
+                 PiForm form)
+      : experiment_(experiment), references_(references), form_(form) {}
 
   template <typename T>
   bool operator()(const T* gains, T* cost) const {
     const DriveTrainParameters& p = experiment_.plant().drive_train;
     const DriveTrain<T> plant(p, experiment_.config().lag);
     const double beta = experiment_.config().reward_beta;
-    PiLaw<T> pi(gains[0], gains[1], p.input_torque, p.time_step);
+    PiLaw<T> pi(gains[0], gains[1], p.input_torque, p.time_step, form_);
+    const int ahead = form_.horizon();
     T sum(0);
     for (const Reference& reference : references_) {
       auto state = plant.initialState(T(reference.initialInputSpeed()));
       pi.reset();
       for (int k = 0; k < reference.steps(); ++k) {
-        const T clutch =
-            plant.clutchTorque(state, pi.capacityTorque(state.input_speed, reference.at(k)));
+        const T clutch = plant.clutchTorque(
+            state, pi.capacityTorque(state.input_speed, reference.at(k + ahead)));
         state = plant.step(state, clutch);
         sum -= trackingReward(state.input_speed, reference.at(k + 1), clutch, beta, p.input_torque);
       }
@@ -61,7 +64,38 @@ class PiEpisodesCost {
  private:
   const Experiment& experiment_;
   const std::vector<Reference>& references_;
+  PiForm form_;
 };
+
+// The same cost as a function of K_P alone, at K_I = 0.
+class ProportionalOnlyCost {
+ public:
+  explicit ProportionalOnlyCost(PiEpisodesCost cost) : cost_(std::move(cost)) {}
+
+  template <typename T>
+  bool operator()(const T* proportional, T* cost) const {
+    const T gains[2] = {proportional[0], T(0)};
+    return cost_(gains, cost);
+  }
+
+ private:
+  PiEpisodesCost cost_;
+};
+
+// Ceres' LBFGS on `cost` from `parameters` (updated in place).
+template <int Parameters, typename Cost>
+ceres::GradientProblemSolver::Summary minimise(Cost* cost, double* parameters, int max_iterations) {
+  ceres::GradientProblem problem(new ceres::AutoDiffFirstOrderFunction<Cost, Parameters>(cost));
+  ceres::GradientProblemSolver::Options options;
+  options.line_search_direction_type = ceres::LBFGS;
+  options.max_num_iterations = max_iterations;
+  options.function_tolerance = 1e-12;
+  options.gradient_tolerance = 1e-10;
+  options.parameter_tolerance = 1e-12;
+  ceres::GradientProblemSolver::Summary summary;
+  ceres::Solve(options, problem, parameters, &summary);
+  return summary;
+}
 
 double secondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -69,19 +103,22 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
 
 }  // namespace
 
-PiGainFit::PiGainFit(const Experiment& experiment, PiFitConfig config)
-    : experiment_(experiment), config_(config), references_(experiment.trainingReferences()) {}
+PiGainFit::PiGainFit(const Experiment& experiment, PiFitConfig config, PiForm form)
+    : experiment_(experiment),
+      config_(config),
+      form_(form),
+      references_(experiment.trainingReferences()) {}
 
 double PiGainFit::cost(const PiGains& gains) const {
   const double parameters[2] = {gains.proportional, gains.integral};
   double value = 0.0;
-  PiEpisodesCost(experiment_, references_)(parameters, &value);
+  PiEpisodesCost(experiment_, references_, form_)(parameters, &value);
   return value;
 }
 
 std::vector<double> PiGainFit::gradient(const PiGains& gains) const {
   ceres::AutoDiffFirstOrderFunction<PiEpisodesCost, 2> function(
-      new PiEpisodesCost(experiment_, references_));
+      new PiEpisodesCost(experiment_, references_, form_));
   const double parameters[2] = {gains.proportional, gains.integral};
   double value = 0.0;
   std::vector<double> g(2);
@@ -111,23 +148,25 @@ PiFitResult PiGainFit::fit() const {
 
   const auto refine_start = std::chrono::steady_clock::now();
   double parameters[2] = {result.grid_gains.proportional, result.grid_gains.integral};
-  ceres::GradientProblem problem(new ceres::AutoDiffFirstOrderFunction<PiEpisodesCost, 2>(
-      new PiEpisodesCost(experiment_, references_)));
-  ceres::GradientProblemSolver::Options options;
-  options.line_search_direction_type = ceres::LBFGS;
-  options.max_num_iterations = config_.max_iterations;
-  options.function_tolerance = 1e-12;
-  options.gradient_tolerance = 1e-10;
-  options.parameter_tolerance = 1e-12;
-  ceres::GradientProblemSolver::Summary summary;
-  ceres::Solve(options, problem, parameters, &summary);
+  ceres::GradientProblemSolver::Summary summary = minimise<2>(
+      new PiEpisodesCost(experiment_, references_, form_), parameters, config_.max_iterations);
+  result.ceres_report = summary.FullReport();
+  if (config_.nonnegative_integral && parameters[1] < 0.0) {
+    result.on_bound = true;
+    parameters[0] = result.grid_gains.proportional;
+    parameters[1] = 0.0;
+    summary = minimise<1>(new ProportionalOnlyCost(PiEpisodesCost(experiment_, references_, form_)),
+                          parameters, config_.max_iterations);
+    result.ceres_report +=
+        "\nK_I < 0 at the optimum: K_P refined at K_I = 0\n" + summary.FullReport();
+  }
   result.refine_seconds = secondsSince(refine_start);
 
-  result.gains = {parameters[0], parameters[1]};
+  result.gains = {parameters[0], parameters[1], form_};
   result.cost = cost(result.gains);
-  const std::vector<double> g = gradient(result.gains);
-  result.gradient_norm = std::hypot(g[0], g[1]);
-  result.ceres_report = summary.FullReport();
+  result.gradient = gradient(result.gains);
+  result.gradient_norm = result.on_bound ? std::abs(result.gradient[0])
+                                         : std::hypot(result.gradient[0], result.gradient[1]);
   return result;
 }
 

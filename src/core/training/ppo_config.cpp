@@ -33,6 +33,9 @@ PpoConfig loadPpoConfig(const std::string& path) {
   t.episodes = static_cast<int>(training.integer("episodes", 1, 100000000));
   t.epochs_per_episode = static_cast<int>(training.integer("epochs_per_episode", 0, 1000000));
   t.evaluation_period = static_cast<int>(training.integer("evaluation_period", 1, 100000000));
+  if (training.has("evaluation_references"))
+    t.evaluation_references =
+        static_cast<int>(training.integer("evaluation_references", 1, 1000000));
   t.seed = training.seed("seed");
   t.checkpoint_period = static_cast<int>(training.integer("checkpoint_period", 1, 100000000));
   t.progress_period = static_cast<int>(training.integer("progress_period", 1, 100000000));

@@ -102,6 +102,7 @@ std::string describeConfig(const std::string& plant_yaml, const std::string& exp
       << "  episodes: " << t.episodes << "\n"
       << "  epochs_per_episode: " << t.epochs_per_episode << "\n"
       << "  evaluation_period: " << t.evaluation_period << "\n"
+      << "  evaluation_references: " << t.evaluation_references << "\n"
       << "  seed: " << t.seed << "\n"
       << "  checkpoint_period: " << t.checkpoint_period << "\n"
       << "  progress_period: " << t.progress_period << "\n";

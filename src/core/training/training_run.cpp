@@ -30,7 +30,7 @@ TrainingRun::TrainingRun(const Experiment& experiment, ArgumentLayout layout,
       argument_(layout.dimension()),
       next_argument_(layout.dimension()),
       best_(currentWeights()) {
-  untrained_evaluation_ = evaluate(evaluationReference());
+  untrained_evaluation_ = evaluationReward();
 }
 
 void TrainingRun::buildArgument(TrackingEnvironment& environment, Eigen::VectorXf& out) {
@@ -56,7 +56,7 @@ void TrainingRun::trainEpisode() {
     argument_.swap(next_argument_);
   }
   endEpisode(episodic_reward);
-  if (evaluationDue()) recordEvaluation(evaluate(evaluationReference()));
+  if (evaluationDue()) recordEvaluation(evaluationReward());
 }
 
 Reference TrainingRun::nextTrainingReference() const {
@@ -97,6 +97,15 @@ double TrainingRun::evaluate(const Reference& reference) {
   PolicyController policy(layout_, agent_.policy());
   TrackingEnvironment environment = experiment_.makeEnvironment();
   return episodicReward(environment, policy, reference);
+}
+
+double TrainingRun::evaluationReward() {
+  const int count = config_.training.evaluation_references;
+  if (count == 1) return evaluate(evaluationReference());
+  double sum = 0.0;
+  for (const Reference& reference : experiment_.evaluationReferences(run_, count))
+    sum += evaluate(reference);
+  return sum / count;
 }
 
 PolicyWeights TrainingRun::currentWeights() const {

@@ -33,6 +33,39 @@ TEST(PiLaw, MatchesItsFormula) {
   EXPECT_DOUBLE_EQ(pi.capacityTorque(209.0, 209.0), 20.0);
 }
 
+TEST(PiLaw, ConditionalIntegrationHoldsTheSumWhileClampedAndWindingUp) {
+  const PiForm conditional{PiErrorReference::Current, true};
+  PiLaw<double> plain(2.0, 3.0, 20.0, 0.01);
+  PiLaw<double> held(2.0, 3.0, 20.0, 0.01, conditional);
+  // w_in far below the reference: T_cap clamped at 0, the error would wind up.
+  for (int k = 0; k < 5; ++k) {
+    EXPECT_EQ(plain.capacityTorque(190.0, 209.0), 0.0);
+    EXPECT_EQ(held.capacityTorque(190.0, 209.0), 0.0);
+  }
+  // Back on the reference: the plain law still carries 5 steps of -19.
+  EXPECT_DOUBLE_EQ(plain.capacityTorque(209.0, 209.0), 20.0 + 3.0 * 0.01 * (5 * -19.0));
+  EXPECT_DOUBLE_EQ(held.capacityTorque(209.0, 209.0), 20.0);
+  // Unclamped, both forms are the same law.
+  PiLaw<double> a(2.0, 3.0, 20.0, 0.01);
+  PiLaw<double> b(2.0, 3.0, 20.0, 0.01, conditional);
+  for (const double w : {210.0, 208.5, 211.0})
+    EXPECT_EQ(a.capacityTorque(w, 209.0), b.capacityTorque(w, 209.0));
+}
+
+TEST(PiController, NextFormComparesWithTheNextReferenceValue) {
+  const double values[] = {209.0, 210.0};
+  const Horizon horizon{values, 2};
+  const DriveTrainState<double> state{209.5, 10.0, 20.0};
+  PiController current({2.0, 0.0}, 20.0, 0.01);
+  PiController next({2.0, 0.0, {PiErrorReference::Next, false}}, 20.0, 0.01);
+  EXPECT_EQ(current.horizon(), 0);
+  EXPECT_EQ(next.horizon(), 1);
+  EXPECT_EQ(current.name(), "PI");
+  EXPECT_EQ(next.name(), "PI+1");
+  EXPECT_DOUBLE_EQ(current.capacityTorque(state, horizon), 20.0 + 2.0 * 0.5);
+  EXPECT_DOUBLE_EQ(next.capacityTorque(state, horizon), 20.0 - 2.0 * 0.5);
+}
+
 TEST(PiGainFit, ConvergesToAStationaryMinimumFromTheGridOptimum) {
   const Experiment experiment = smallExperiment("smooth", 40);
   const PiGainFit fit(experiment, coarseGrid());
@@ -86,6 +119,36 @@ TEST(PiGainFit, CostEqualsNegativeMeanEpisodicRewardOfThePiController) {
   const RewardStatistics s =
       rewardStatistics(scoreController(experiment, pi, experiment.trainingReferences()));
   EXPECT_NEAR(fit.cost(gains), -s.mean, 1e-12);
+  const PiForm next{PiErrorReference::Next, false};
+  const PiGainFit next_fit(experiment, coarseGrid(), next);
+  PiController pi_next({20.88, 11.08, next}, 20.0, 0.01);
+  const RewardStatistics n =
+      rewardStatistics(scoreController(experiment, pi_next, experiment.trainingReferences()));
+  EXPECT_NEAR(next_fit.cost(gains), -n.mean, 1e-12);
+  EXPECT_LT(next_fit.cost(gains), fit.cost(gains));  // the next value is the one the reward sees
+}
+
+TEST(PiGainFit, NextFormFitsThePapersGainAndTheBoundKeepsTheIntegralNonNegative) {
+  // The causal fit finds K_I < 0 on discontinuities (PROTOCOL.md); with the
+  // bound the integral gain stays at 0, K_P is refined there, and the cost
+  // is no lower than the unconstrained optimum's.
+  const Experiment experiment = smallExperiment("discontinuities", 20);
+  const PiFitResult free = PiGainFit(experiment, coarseGrid()).fit();
+  ASSERT_LT(free.gains.integral, 0.0);
+  PiFitConfig bounded = coarseGrid();
+  bounded.nonnegative_integral = true;
+  const PiFitResult on_bound = PiGainFit(experiment, bounded).fit();
+  EXPECT_TRUE(on_bound.on_bound);
+  EXPECT_EQ(on_bound.gains.integral, 0.0);
+  EXPECT_GE(on_bound.cost, free.cost);
+  EXPECT_LT(on_bound.gradient_norm, 1e-5 * (1.0 + on_bound.cost));
+  EXPECT_GE(on_bound.gradient[1], 0.0);
+
+  const PiFitResult next =
+      PiGainFit(experiment, coarseGrid(), {PiErrorReference::Next, false}).fit();
+  EXPECT_EQ(next.gains.form.error_reference, PiErrorReference::Next);
+  EXPECT_NEAR(next.gains.proportional, 18.53, 0.5);  // the paper's gain on discontinuities
+  EXPECT_LT(next.cost, free.cost);
 }
 
 }  // namespace

@@ -119,6 +119,22 @@ TEST(TrainingRun, RandomisedTrainingPlaysOtherPlantsButEvaluatesOnTheNominalOne)
   expectSameRun(straight, resumed);
 }
 
+TEST(TrainingRun, SeveralEvaluationReferencesChooseTheBestActorByTheirMean) {
+  const Experiment e = smooth();
+  PpoConfig config = tinyConfig();
+  config.training.evaluation_references = 3;
+  TrainingRun run(e, layout(e, "RPPO1"), config, 2);
+  const std::vector<Reference> references = e.evaluationReferences(2, 3);
+  ASSERT_EQ(references.size(), 3u);
+  double sum = 0.0;
+  for (const Reference& reference : references) sum += run.evaluate(reference);
+  EXPECT_EQ(run.untrainedEvaluation(), sum / 3);
+  EXPECT_NE(references[0].at(50), references[1].at(50));
+  EXPECT_NE(references[0].at(50), e.evaluationReferences(3, 3)[0].at(50));
+  // One reference is the paper's: the run's own evaluation reference.
+  EXPECT_EQ(e.evaluationReferences(2, 1)[0].at(50), e.evaluationReference(2).at(50));
+}
+
 TEST(TrainingRun, CheckpointOfAnotherLayoutOrDamagedFileIsRejected) {
   const Experiment e = smooth();
   const PpoConfig config = tinyConfig();
