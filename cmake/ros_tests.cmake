@@ -23,6 +23,8 @@ foreach(controller pi oracle cppo gppo rppo)
   roslaunch_add_file_check(launch/experiment.launch controller:=${controller} record:=true
                            DEPENDENCIES ${PPO_TRACKING_NODES})
 endforeach()
+roslaunch_add_file_check(launch/experiment.launch controller:=pi pi_error_reference:=next
+                         DEPENDENCIES ${PPO_TRACKING_NODES})
 foreach(controller cppo gppo rppo)
   roslaunch_add_file_check(launch/experiment.launch controller:=${controller} mode:=train
                            DEPENDENCIES ${PPO_TRACKING_NODES})
@@ -40,8 +42,8 @@ function(ppo_tracking_rostest test_node first_test)
     add_rostest(test/ros/${test}.test DEPENDENCIES ${test_node})
   endforeach()
 endfunction()
-ppo_tracking_rostest(graph_equality_test graph_equality_pi graph_equality_oracle
-                     graph_equality_policy)
+ppo_tracking_rostest(graph_equality_test graph_equality_pi graph_equality_pi_next
+                     graph_equality_oracle graph_equality_policy)
 ppo_tracking_rostest(plant_rejection_test plant_rejection)
 ppo_tracking_rostest(controller_rejection_test controller_rejection)
 ppo_tracking_rostest(policy_rejection_test policy_rejection)

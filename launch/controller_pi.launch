@@ -4,6 +4,8 @@
   <arg name="gains_file" doc="gains YAML of fit_pi_gains"/>
   <arg name="fit_if_missing" default="false"
        doc="fit the gains (as fit_pi_gains does, a few seconds) when gains_file does not exist"/>
+  <arg name="pi_error_reference" default="current"
+       doc="the form a missing gains_file is fitted for: current or next (PI+1); an existing file names its own"/>
   <arg name="torque_subscribers" default="1" doc="clutch_torque subscribers the first torque waits for"/>
 
   <node name="pi_controller" pkg="ppo_tracking" type="pi_controller" output="screen"
@@ -12,6 +14,7 @@
     <param name="experiment" value="$(arg experiment)"/>
     <param name="gains_file" value="$(arg gains_file)"/>
     <param name="fit_if_missing" value="$(arg fit_if_missing)"/>
+    <param name="error_reference" value="$(arg pi_error_reference)"/>
     <param name="expected_subscribers" value="$(arg torque_subscribers)"/>
   </node>
 </launch>

@@ -22,8 +22,11 @@
   <arg name="results_root" default="$(eval optenv('ROS_HOME', env('HOME') + '/.ros') + '/ppo_tracking')"
        doc="results folder (created when missing); default $ROS_HOME/ppo_tracking, ROS_HOME defaulting to ~/.ros"/>
   <arg name="results" default="$(arg results_root)/$(arg experiment)"/>
-  <arg name="gains_file" default="$(arg results)/pi_gains.yaml"
-       doc="PI gains of fit_pi_gains (controller:=pi)"/>
+  <arg name="pi_error_reference" default="current"
+       doc="controller:=pi: current (e = w_in - r_k) or next (PI+1, e = w_in - r_k+1; sees one future value)"/>
+  <arg name="gains_file"
+       default="$(eval arg('results') + ('/pi_gains_next.yaml' if arg('pi_error_reference') == 'next' else '/pi_gains.yaml'))"
+       doc="PI gains of fit_pi_gains (controller:=pi); its error_reference must match pi_error_reference"/>
   <arg name="fit_if_missing" default="true" doc="fit the PI gains when gains_file is missing"/>
   <!-- The argument layout of the PPO controllers, and the weights they
        evaluate (in mode train the trainer sends them). -->
@@ -36,8 +39,9 @@
   <arg name="output" default="$(arg results)/ros_$(arg controller).json" doc="results JSON"/>
   <arg name="bag" default="$(arg results)/ros_$(arg controller).bag"/>
 
-  <!-- Controllers without preview see r_k only. -->
-  <arg name="reference_horizon" value="$(eval 0 if arg('controller') in ['pi', 'cppo'] else arg('horizon'))"/>
+  <!-- Controllers without preview see r_k only; PI+1 sees r_k+1. -->
+  <arg name="reference_horizon"
+       value="$(eval (1 if arg('pi_error_reference') == 'next' else 0) if arg('controller') == 'pi' else 0 if arg('controller') == 'cppo' else arg('horizon'))"/>
   <!-- Peers each lock-step publisher waits for: the reference node, the
        controller and the driver on shaft_speeds, the plant and the driver on
        clutch_torque, and the recorder on both. -->

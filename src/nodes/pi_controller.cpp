@@ -12,19 +12,29 @@ namespace ppo_tracking::nodes {
 
 namespace {
 
+// The form a missing gains file is fitted for (~error_reference).
+PiForm fitForm(const ParameterReader& parameters) {
+  PiForm form;
+  if (parameters.choice("error_reference", {"current", "next"}, "current") == "next")
+    form.error_reference = PiErrorReference::Next;
+  return form;
+}
+
 PiGains loadOrFitGains(const ParameterReader& parameters, const Experiment& experiment) {
   const std::string path = parameters.text("gains_file");
   if (!std::filesystem::exists(path)) {
+    const PiForm form = fitForm(parameters);
     if (!parameters.boolean("fit_if_missing", false))
       parameters.fail("gains_file", "no file " + path +
-                                        "; create it with `rosrun ppo_tracking fit_pi_gains "
-                                        "--experiment " +
-                                        experiment.name() + " --output " + path +
-                                        "` or set ~fit_if_missing");
-    ROS_INFO("no PI gains file %s: fitting the gains on the %d training references of %s",
-             path.c_str(), experiment.config().training_references, experiment.name().c_str());
+                                        "; create it with `rosrun ppo_tracking fit_pi_gains " +
+                                        "--experiment " + experiment.name() +
+                                        (form.horizon() ? " --error-reference next" : "") +
+                                        " --output " + path + "` or set ~fit_if_missing");
+    ROS_INFO("no PI gains file %s: fitting the %s gains on the %d training references of %s",
+             path.c_str(), form.name().c_str(), experiment.config().training_references,
+             experiment.name().c_str());
     const PiFitResult fit =
-        PiGainFit(experiment, loadPiFitConfig(parameters.configDir() + "/pi_fit.yaml")).fit();
+        PiGainFit(experiment, loadPiFitConfig(parameters.configDir() + "/pi_fit.yaml"), form).fit();
     writePiGains(path, experiment.name(), fit.gains, fit.cost);
     ROS_INFO("wrote %s", path.c_str());
   }
@@ -35,12 +45,13 @@ PiGains loadOrFitGains(const ParameterReader& parameters, const Experiment& expe
   }
 }
 
-// The horizon the loop asks for, known before a missing file is fitted (a
-// fitted file holds the causal form); a bad file is reported by
-// loadOrFitGains.
+// The horizon the loop asks for, known before a missing file is fitted (for
+// the form ~error_reference names); a bad file is reported by loadOrFitGains.
 int gainsFileHorizon(const ParameterReader& parameters) {
+  const std::string path = parameters.text("gains_file");
+  if (!std::filesystem::exists(path)) return fitForm(parameters).horizon();
   try {
-    return loadPiGains(parameters.text("gains_file")).form.horizon();
+    return loadPiGains(path).form.horizon();
   } catch (const std::exception&) {
     return 0;
   }

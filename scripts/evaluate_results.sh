@@ -1,0 +1,65 @@
+#!/usr/bin/env bash
+# The evaluation part of reproduce_paper.sh, from whatever runs have
+# finished (also while a sweep still runs): PI, PI+1 and oracle rows,
+# tracking traces, the generalisation matrix, the robustness study, the
+# archive in docs/results/runs and the tables and figures.
+#   RESULTS (results), BIN (build/.ws/devel/lib/ppo_tracking), STUDY_RUNS (5)
+# PI gains must exist in $RESULTS/<experiment>/ (reproduce_paper.sh fits them).
+set -eo pipefail
+export PATH=/usr/bin:$PATH
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+results=${RESULTS:-$root/results}
+bin=${BIN:-$root/build/.ws/devel/lib/ppo_tracking}
+experiments=(smooth discontinuities offsets)
+
+# The best actors of every row of an experiment as LABEL=FILE, one label per
+# row: `evaluate` pools a label's runs. The studies use the first
+# STUDY_RUNS (5) runs, the ones archive_results.sh keeps, so they can be
+# redone from the repository alone; the trace shows run 0.
+study_runs=${STUDY_RUNS:-5}
+policies() {  # experiment runs [label suffix]
+  local list=() f run
+  for f in "$results/$1"/*/run_*/best.weights; do
+    run=$(basename "$(dirname "$f")")
+    [ -f "$f" ] && [ "$((10#${run#run_}))" -lt "$2" ] &&
+      list+=("$(basename "$(dirname "$(dirname "$f")")")$3=$f")
+  done
+  (IFS=,; echo "${list[*]}")
+}
+
+for e in "${experiments[@]}"; do
+  horizons=0,1; [ "$e" = discontinuities ] && horizons=0,1,3
+  "$bin/evaluate" --experiment "$e" --pi-gains "$results/$e/pi_gains.yaml,$results/$e/pi_gains_next.yaml" \
+    --oracle-horizons "$horizons" --output "$results/$e/evaluation.json" >/dev/null
+  "$bin/trace" --experiment "$e" --reference 0 --pi-gains "$results/$e/pi_gains.yaml,$results/$e/pi_gains_next.yaml" \
+    --policies "$(policies "$e" 1)" --output "$results/$e/trace.csv" >/dev/null
+done
+
+# Generalisation: policies trained on each class, scored on every class and
+# on the shipped CSV profile.
+all=()
+for trained in "${experiments[@]}"; do
+  p=$(policies "$trained" "$study_runs" "@$trained"); [ -n "$p" ] && all+=("$p")
+done
+all_policies=$(IFS=,; echo "${all[*]}")
+for tested in "${experiments[@]}" "$root/config/experiments/recorded_profile.yaml"; do
+  name=$(basename "$tested" .yaml)
+  "$bin/evaluate" --experiment "$tested" \
+    --pi-gains "$results/smooth/pi_gains.yaml,$results/smooth/pi_gains_next.yaml" \
+    --oracle-horizons 0,1,3 --policies "$all_policies" \
+    --output "$results/generalisation/$name.json" >/dev/null
+done
+
+# Robustness: everything trained nominal, and the robust-trained rows
+# (<experiment>_robust, labelled ARGUMENT-robust), scored on disturbed plants.
+for e in "${experiments[@]}"; do
+  p=$(policies "$e" "$study_runs")
+  robust=$(policies "${e}_robust" "$study_runs" -robust)
+  [ -n "$robust" ] && p="$p,$robust"
+  "$bin/evaluate" --experiment "$e" --pi-gains "$results/$e/pi_gains.yaml,$results/$e/pi_gains_next.yaml" \
+    --oracle-horizons 1,3 --policies "$p" \
+    --robustness "$root/config/robustness.yaml" --output "$results/robustness/$e.json" >/dev/null
+done
+
+RESULTS="$results" STUDY_RUNS="$study_runs" "$root/scripts/archive_results.sh"
+/usr/bin/python3 "$root/scripts/summarize_results.py" --results "$results" --output "$root/docs/results"
