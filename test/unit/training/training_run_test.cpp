@@ -78,22 +78,26 @@ TEST(TrainingRun, EvaluatesEveryNthEpisodeAndKeepsTheBestActor) {
   EXPECT_EQ(run.bestEpisode() % 2, 0);
 }
 
-TEST(TrainingRun, ResumedFromCheckpointEndsExactlyLikeAnUninterruptedRun) {
-  const Experiment e = smooth();
+// Six episodes straight against three, a checkpoint, and three more.
+void expectResumeIsExact(const Experiment& e, const std::string& argument) {
   const PpoConfig config = tinyConfig();
   TemporaryDirectory dir;
-  TrainingRun straight(e, layout(e, "RPPO3"), config, 1);
+  TrainingRun straight(e, layout(e, argument), config, 1);
   for (int i = 0; i < 6; ++i) straight.trainEpisode();
 
-  TrainingRun first(e, layout(e, "RPPO3"), config, 1);
+  TrainingRun first(e, layout(e, argument), config, 1);
   for (int i = 0; i < 3; ++i) first.trainEpisode();
   first.saveCheckpoint(dir.path("checkpoint.bin"));
-  TrainingRun resumed(e, layout(e, "RPPO3"), config, 1);
+  TrainingRun resumed(e, layout(e, argument), config, 1);
   resumed.loadCheckpoint(dir.path("checkpoint.bin"));
   EXPECT_EQ(resumed.episodesDone(), 3);
   for (int i = 0; i < 3; ++i) resumed.trainEpisode();
   expectSameRun(straight, resumed);
   EXPECT_EQ(straight.testRewards(), resumed.testRewards());
+}
+
+TEST(TrainingRun, ResumedFromCheckpointEndsExactlyLikeAnUninterruptedRun) {
+  expectResumeIsExact(smooth(), "RPPO3");
 }
 
 TEST(TrainingRun, RandomisedTrainingPlaysOtherPlantsButEvaluatesOnTheNominalOne) {
@@ -106,17 +110,7 @@ TEST(TrainingRun, RandomisedTrainingPlaysOtherPlantsButEvaluatesOnTheNominalOne)
   a.trainEpisode();
   b.trainEpisode();
   EXPECT_NE(a.curve()[0].training_reward, b.curve()[0].training_reward);
-
-  TemporaryDirectory dir;
-  TrainingRun straight(robust, layout(robust, "SPPO1"), config, 1);
-  for (int i = 0; i < 6; ++i) straight.trainEpisode();
-  TrainingRun first(robust, layout(robust, "SPPO1"), config, 1);
-  for (int i = 0; i < 3; ++i) first.trainEpisode();
-  first.saveCheckpoint(dir.path("checkpoint.bin"));
-  TrainingRun resumed(robust, layout(robust, "SPPO1"), config, 1);
-  resumed.loadCheckpoint(dir.path("checkpoint.bin"));
-  for (int i = 0; i < 3; ++i) resumed.trainEpisode();
-  expectSameRun(straight, resumed);
+  expectResumeIsExact(robust, "SPPO1");  // the plants are drawn again on resume
 }
 
 TEST(TrainingRun, SeveralEvaluationReferencesChooseTheBestActorByTheirMean) {
