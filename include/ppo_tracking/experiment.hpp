@@ -2,10 +2,12 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "ppo_tracking/control/argument.hpp"
+#include "ppo_tracking/plant/domain_randomisation.hpp"
 #include "ppo_tracking/plant/drive_train.hpp"
 #include "ppo_tracking/plant/plant_disturbance.hpp"
 #include "ppo_tracking/plant/tracking_environment.hpp"
@@ -34,6 +36,7 @@ struct ExperimentConfig {
   ExperimentSeeds seeds;
   int training_references = 2000;
   int test_references = 100;
+  std::optional<DomainRandomisation> randomisation;  // robust training only
 };
 
 // Loaders validate every key (ConfigError names file, line and key).
@@ -57,6 +60,9 @@ class Experiment {
 
   Reference trainingReference(int episode) const;
   Reference evaluationReference(int run) const;
+  // `count` evaluation references of run `run`: (evaluation, run) for one,
+  // else (evaluation, run * count + i), disjoint between runs.
+  std::vector<Reference> evaluationReferences(int run, int count) const;
   std::vector<Reference> trainingReferences() const;
   std::vector<Reference> testReferences() const;
   TrackingEnvironment makeEnvironment() const;

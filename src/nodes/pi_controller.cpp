@@ -12,19 +12,29 @@ namespace ppo_tracking::nodes {
 
 namespace {
 
+// The form a missing gains file is fitted for (~error_reference).
+PiForm fitForm(const ParameterReader& parameters) {
+  PiForm form;
+  if (parameters.choice("error_reference", {"current", "next"}, "current") == "next")
+    form.error_reference = PiErrorReference::Next;
+  return form;
+}
+
 PiGains loadOrFitGains(const ParameterReader& parameters, const Experiment& experiment) {
   const std::string path = parameters.text("gains_file");
   if (!std::filesystem::exists(path)) {
+    const PiForm form = fitForm(parameters);
     if (!parameters.boolean("fit_if_missing", false))
       parameters.fail("gains_file", "no file " + path +
-                                        "; create it with `rosrun ppo_tracking fit_pi_gains "
-                                        "--experiment " +
-                                        experiment.name() + " --output " + path +
-                                        "` or set ~fit_if_missing");
-    ROS_INFO("no PI gains file %s: fitting the gains on the %d training references of %s",
-             path.c_str(), experiment.config().training_references, experiment.name().c_str());
+                                        "; create it with `rosrun ppo_tracking fit_pi_gains " +
+                                        "--experiment " + experiment.name() +
+                                        (form.horizon() ? " --error-reference next" : "") +
+                                        " --output " + path + "` or set ~fit_if_missing");
+    ROS_INFO("no PI gains file %s: fitting the %s gains on the %d training references of %s",
+             path.c_str(), form.name().c_str(), experiment.config().training_references,
+             experiment.name().c_str());
     const PiFitResult fit =
-        PiGainFit(experiment, loadPiFitConfig(parameters.configDir() + "/pi_fit.yaml")).fit();
+        PiGainFit(experiment, loadPiFitConfig(parameters.configDir() + "/pi_fit.yaml"), form).fit();
     writePiGains(path, experiment.name(), fit.gains, fit.cost);
     ROS_INFO("wrote %s", path.c_str());
   }
@@ -32,6 +42,18 @@ PiGains loadOrFitGains(const ParameterReader& parameters, const Experiment& expe
     return loadPiGains(path);
   } catch (const std::exception& e) {
     parameters.fail("gains_file", e.what());
+  }
+}
+
+// The horizon the loop asks for, known before a missing file is fitted (for
+// the form ~error_reference names); a bad file is reported by loadOrFitGains.
+int gainsFileHorizon(const ParameterReader& parameters) {
+  const std::string path = parameters.text("gains_file");
+  if (!std::filesystem::exists(path)) return fitForm(parameters).horizon();
+  try {
+    return loadPiGains(path).form.horizon();
+  } catch (const std::exception&) {
+    return 0;
   }
 }
 
@@ -44,12 +66,13 @@ PiControllerNode::PiControllerNode(ros::NodeHandle& handle, ros::NodeHandle& pri
 PiControllerNode::PiControllerNode(ros::NodeHandle& handle, ros::NodeHandle& private_handle,
                                    const ParameterReader& parameters, const Experiment& experiment)
     : plant_(experiment.plant().drive_train),
-      loop_(handle, private_handle, parameters, /*horizon=*/0,
+      loop_(handle, private_handle, parameters, gainsFileHorizon(parameters),
             [this]() -> Controller* { return &controllerForEpisode(); }),
       gains_(loadOrFitGains(parameters, experiment)),
       set_gains_(
           private_handle.advertiseService("set_pi_gains", &PiControllerNode::setGains, this)) {
-  ROS_INFO("PI gains K_P = %.6g, K_I = %.6g", gains_.proportional, gains_.integral);
+  ROS_INFO("%s gains K_P = %.6g, K_I = %.6g", gains_.form.name().c_str(), gains_.proportional,
+           gains_.integral);
 }
 
 Controller& PiControllerNode::controllerForEpisode() {
@@ -69,7 +92,8 @@ bool PiControllerNode::setGains(SetPiGains::Request& request, SetPiGains::Respon
     response.message = "invalid gains " + gains + ": both must be finite";
     return true;
   }
-  gains_ = {request.proportional, request.integral};
+  gains_.proportional = request.proportional;  // the form stays the file's
+  gains_.integral = request.integral;
   response.ok = true;
   response.message = "gains " + gains + " apply from the next episode on";
   ROS_INFO("%s", response.message.c_str());

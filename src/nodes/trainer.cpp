@@ -39,8 +39,23 @@ SweepOptions sweepParameters(const ParameterReader& parameters) {
     parameters.fail("ppo_config", e.what());
   }
   TrainingProtocol& protocol = options.config.training;
+  if (protocol.evaluation_references != 1)
+    parameters.fail("ppo_config",
+                    "training.evaluation_references must be 1 for the ROS trainer "
+                    "(several evaluation references: the headless train tool)");
   protocol.episodes = parameters.integer("episodes", 1, 100000000, protocol.episodes);
   return options;
+}
+
+// The graph plays every episode on its one plant node, so an experiment that
+// randomises the plant per episode is trained headless (train) only.
+Experiment nominalExperiment(const ParameterReader& parameters) {
+  Experiment experiment = loadExperimentParameter(parameters);
+  if (experiment.config().randomisation)
+    parameters.fail("experiment", experiment.name() +
+                                      " randomises the plant per episode: train it with the "
+                                      "headless train tool");
+  return experiment;
 }
 
 }  // namespace
@@ -51,7 +66,7 @@ TrainerNode::TrainerNode(ros::NodeHandle& handle, ros::NodeHandle& private_handl
 TrainerNode::TrainerNode(ros::NodeHandle& handle, const ParameterReader& parameters)
     : job_(jobParameters(parameters)),
       options_(sweepParameters(parameters)),
-      experiment_(loadExperimentParameter(parameters)),
+      experiment_(nominalExperiment(parameters)),
       start_timeout_(parameters.seconds("start_timeout", 60.0)),
       client_(handle, ros::WallDuration(parameters.seconds("episode_timeout", 10.0)),
               /*collect_transitions=*/true),

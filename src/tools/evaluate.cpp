@@ -23,9 +23,9 @@ int main(int argc, char** argv) {
   return runTool(app, argc, argv, [&] {
     const Experiment experiment = Experiment::load(configDirOrPackage(o.config_dir), o.experiment);
     const std::vector<Reference> tests = experiment.testReferences();
-    std::vector<NamedController> controllers =
-        makeControllers(experiment, o.pi_gains, parseOracleHorizons(o.oracle_horizons),
-                        splitOptionalList(o.policies, "--policies"));
+    std::vector<NamedController> controllers = makeControllers(
+        experiment, splitOptionalList(o.pi_gains, "--pi-gains"),
+        parseOracleHorizons(o.oracle_horizons), splitOptionalList(o.policies, "--policies"));
 
     std::vector<PlantDisturbance> scenarios{PlantDisturbance{}};
     std::uint64_t noise_seed = 0;

@@ -22,9 +22,9 @@ int main(int argc, char** argv) {
     if (index < 0 || index >= static_cast<int>(tests.size()))
       throw CommandLineError("--reference: index " + std::to_string(index) + " outside 0.." +
                              std::to_string(tests.size() - 1));
-    std::vector<NamedController> controllers =
-        makeControllers(experiment, o.pi_gains, parseOracleHorizons(o.oracle_horizons),
-                        splitOptionalList(o.policies, "--policies"));
+    std::vector<NamedController> controllers = makeControllers(
+        experiment, splitOptionalList(o.pi_gains, "--pi-gains"),
+        parseOracleHorizons(o.oracle_horizons), splitOptionalList(o.policies, "--policies"));
 
     TrackingEnvironment environment = experiment.makeEnvironment();
     std::vector<Trajectory> trajectories;

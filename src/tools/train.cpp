@@ -50,6 +50,8 @@ int main(int argc, char** argv) {
     options.config =
         loadPpoConfig(o.ppo_config.empty() ? options.config_dir + "/ppo.yaml" : o.ppo_config);
     if (o.episodes > 0) options.config.training.episodes = o.episodes;
+    if (o.evaluation_references > 0)
+      options.config.training.evaluation_references = o.evaluation_references;
     const int runs = o.runs > 0 ? o.runs : options.config.training.runs;
 
     std::vector<TrainingJob> jobs = trainingJobs(o, runs);

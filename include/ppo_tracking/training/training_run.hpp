@@ -25,8 +25,12 @@ struct CurvePoint {
 // One independent run of the paper's simulation procedure for one argument
 // layout: per episode a fresh training reference, K exploring steps into the
 // replay buffer, then the update epochs; every n-th episode the mean action
-// is scored on the run's evaluation reference and the best actor is kept.
-// Everything a run draws comes from (training.seed, run).
+// is scored on the run's evaluation reference (the mean over several with
+// training.evaluation_references > 1) and the best actor is kept.
+// Everything a run draws comes from (training.seed, run); with the
+// experiment's domain randomisation each training episode is played on a
+// plant drawn from (randomisation.seed, run, episode), evaluation and test
+// on the nominal plant.
 class TrainingRun {
  public:
   TrainingRun(const Experiment& experiment, ArgumentLayout layout, const PpoConfig& config,
@@ -42,7 +46,8 @@ class TrainingRun {
   long epochs() const { return agent_.epochs(); }
   const ArgumentLayout& layout() const { return layout_; }
 
-  // Plays one episode headless: the parts below, acting in-process.
+  // Plays one episode headless: the parts below, acting in-process (the
+  // parts alone play on the nominal plant: no domain randomisation).
   void trainEpisode();
 
   // The same episode in parts, for a trainer whose policy acts elsewhere
@@ -62,6 +67,9 @@ class TrainingRun {
 
   // Episodic reward of the mean action of the current actor on `reference`.
   double evaluate(const Reference& reference);
+  // The evaluation that chooses the best actor: evaluate() on the run's
+  // evaluation reference, or the mean over its evaluation references.
+  double evaluationReward();
 
   // The best actor (and its critic) so far, and the current ones.
   PolicyWeights bestWeights() const { return best_; }

@@ -37,6 +37,8 @@ void visitPpoConfig(Visitor& root, Config& c) {
     training.integer("episodes", t.episodes, 1, 100000000);
     training.integer("epochs_per_episode", t.epochs_per_episode, 0, 1000000);
     training.integer("evaluation_period", t.evaluation_period, 1, 100000000);
+    // Optional (issue 15): older configs choose the best actor on one reference.
+    training.optionalInteger("evaluation_references", t.evaluation_references, 1, 1000000);
     training.seed("seed", t.seed);
     training.integer("checkpoint_period", t.checkpoint_period, 1, 100000000);
     training.integer("progress_period", t.progress_period, 1, 100000000);
@@ -60,6 +62,9 @@ class Reader {
   void integer(const char* key, int& value, long min, long max) {
     value = static_cast<int>(section_.integer(key, min, max));
   }
+  void optionalInteger(const char* key, int& value, long min, long max) {
+    if (section_.has(key)) integer(key, value, min, max);
+  }
   void seed(const char* key, std::uint64_t& value) { value = section_.seed(key); }
 
  private:
@@ -82,6 +87,7 @@ class Writer {
   }
   void number(const char* key, double value, Range) { line(key, value); }
   void integer(const char* key, int value, long, long) { line(key, value); }
+  void optionalInteger(const char* key, int value, long, long) { line(key, value); }
   void seed(const char* key, std::uint64_t value) { line(key, value); }
 
  private:

@@ -1,6 +1,7 @@
 #include "tool_options.hpp"
 
 #include <set>
+#include <stdexcept>
 
 #include "command_line.hpp"
 #include "ppo_tracking/control/argument.hpp"
@@ -25,6 +26,15 @@ void declareOptions(CLI::App& app, FitPiGainsOptions& o) {
   declareConfigDir(app, o.config_dir, "plant.yaml, pi_fit.yaml, experiments/");
   app.add_option("--output", o.output,
                  "gains YAML to write (default: results/pi_gains/<experiment>.yaml)");
+  app.add_option("--error-reference", o.error_reference,
+                 "the error's reference value: 'current' (e_k = w_in,k - r_k) or 'next' "
+                 "(e_k = w_in,k - r_k+1, the paper's PI, \"PI+1\")")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"current", "next"}));
+  app.add_flag("--conditional-integration", o.conditional_integration,
+               "anti-windup: no integration while T_cap is clamped at 0 and the error pushes it "
+               "lower");
+  app.add_flag("--nonnegative-integral", o.nonnegative_integral, "constrain K_I >= 0");
   app.add_flag("--quiet", o.quiet, "print the result only, not Ceres' full report");
 }
 
@@ -34,7 +44,8 @@ void declareOptions(CLI::App& app, EvaluateOptions& o) {
       ->capture_default_str();
   declareConfigDir(app, o.config_dir, "plant.yaml and experiments/");
   app.add_option("--pi-gains", o.pi_gains,
-                 "PI gains YAML from fit_pi_gains (no PI row when empty)");
+                 "comma-separated PI gains YAMLs from fit_pi_gains, one PI row each, labelled by "
+                 "its form (PI, PI+1; none when empty)");
   app.add_option("--oracle-horizons", o.oracle_horizons,
                  "comma-separated preview horizons N of the oracle rows, each <= " +
                      std::to_string(kMaxOracleHorizon) + " (empty: none)")
@@ -54,7 +65,8 @@ void declareOptions(CLI::App& app, TraceOptions& o) {
       ->capture_default_str();
   declareConfigDir(app, o.config_dir, "plant.yaml and experiments/");
   app.add_option("--reference", o.reference, "index of the test reference")->capture_default_str();
-  app.add_option("--pi-gains", o.pi_gains, "PI gains YAML (no PI column when empty)");
+  app.add_option("--pi-gains", o.pi_gains,
+                 "comma-separated PI gains YAMLs, one PI column each (none when empty)");
   app.add_option("--oracle-horizons", o.oracle_horizons,
                  "comma-separated oracle horizons, each <= " + std::to_string(kMaxOracleHorizon));
   app.add_option("--policies", o.policies, "comma-separated LABEL=WEIGHTS or WEIGHTS");
@@ -65,13 +77,14 @@ void declareOptions(CLI::App& app, TrainOptions& o) {
   app.description(
       "Trains PPO runs of the paper's protocol. Finished runs are skipped, interrupted runs "
       "resume from their checkpoint.");
-  app.add_option("--experiment", o.experiment,
-                 "experiment name or YAML path (ignored with --plan paper)")
+  app.add_option("--experiment", o.experiment, "experiment name or YAML path (ignored with --plan)")
       ->capture_default_str();
   app.add_option("--arguments", o.arguments,
-                 "comma-separated argument layouts: CPPO, GPPO<N>, RPPO<N>")
+                 "comma-separated argument layouts: CPPO, GPPO<N>, RPPO<N>, SPPO<N>")
       ->capture_default_str();
-  app.add_option("--plan", o.plan, "'paper': every row of the paper's three tables");
+  app.add_option("--plan", o.plan,
+                 "'paper': every row of the paper's three tables; 'beyond': the rows beyond the "
+                 "paper (SPPO, robust training)");
   app.add_option("--runs", o.runs, "runs per row (default: training.runs of the PPO config)")
       ->check(CLI::PositiveNumber);
   app.add_option("--first-run", o.first_run,
@@ -79,6 +92,10 @@ void declareOptions(CLI::App& app, TrainOptions& o) {
       ->capture_default_str()
       ->check(CLI::Range(0, kMaxRunIndex));
   app.add_option("--episodes", o.episodes, "episodes per run (default: training.episodes)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--evaluation-references", o.evaluation_references,
+                 "evaluation references the best actor is chosen by (default: "
+                 "training.evaluation_references, 1 as in the paper)")
       ->check(CLI::PositiveNumber);
   app.add_option("--shard", o.shard, "i/n: train jobs i, i+n, i+2n, ... of the list")
       ->capture_default_str();
@@ -91,8 +108,13 @@ void declareOptions(CLI::App& app, TrainOptions& o) {
 }
 
 std::vector<TrainingJob> trainingJobs(const TrainOptions& o, int runs) {
-  if (o.plan == "paper") return paperPlan(runs);
-  if (!o.plan.empty()) throw CommandLineError("--plan: unknown plan '" + o.plan + "' (paper)");
+  if (!o.plan.empty()) {
+    try {
+      return plan(o.plan, runs);
+    } catch (const std::invalid_argument& e) {
+      throw CommandLineError(std::string("--plan: ") + e.what());
+    }
+  }
   if (runs < 1) throw CommandLineError("--runs: expected at least 1 run");
   if (o.first_run < 0 || runs - 1 > kMaxRunIndex - o.first_run)
     throw CommandLineError("--first-run " + std::to_string(o.first_run) + " with " +

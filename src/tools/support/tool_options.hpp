@@ -16,6 +16,9 @@ struct FitPiGainsOptions {
   std::string experiment = "smooth";
   std::string config_dir;
   std::string output;
+  std::string error_reference = "current";  // or "next": PI+1
+  bool conditional_integration = false;
+  bool nonnegative_integral = false;
   bool quiet = false;
 };
 void declareOptions(CLI::App& app, FitPiGainsOptions& options);
@@ -48,7 +51,8 @@ struct TrainOptions {
   std::string plan;
   int runs = 0;  // 0: training.runs of the PPO config
   int first_run = 0;
-  int episodes = 0;  // 0: training.episodes of the PPO config
+  int episodes = 0;               // 0: training.episodes of the PPO config
+  int evaluation_references = 0;  // 0: training.evaluation_references of the PPO config
   std::string shard = "1/1";
   int jobs = 1;
   std::string config_dir;

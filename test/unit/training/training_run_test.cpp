@@ -78,22 +78,55 @@ TEST(TrainingRun, EvaluatesEveryNthEpisodeAndKeepsTheBestActor) {
   EXPECT_EQ(run.bestEpisode() % 2, 0);
 }
 
-TEST(TrainingRun, ResumedFromCheckpointEndsExactlyLikeAnUninterruptedRun) {
-  const Experiment e = smooth();
+// Six episodes straight against three, a checkpoint, and three more.
+void expectResumeIsExact(const Experiment& e, const std::string& argument) {
   const PpoConfig config = tinyConfig();
   TemporaryDirectory dir;
-  TrainingRun straight(e, layout(e, "RPPO3"), config, 1);
+  TrainingRun straight(e, layout(e, argument), config, 1);
   for (int i = 0; i < 6; ++i) straight.trainEpisode();
 
-  TrainingRun first(e, layout(e, "RPPO3"), config, 1);
+  TrainingRun first(e, layout(e, argument), config, 1);
   for (int i = 0; i < 3; ++i) first.trainEpisode();
   first.saveCheckpoint(dir.path("checkpoint.bin"));
-  TrainingRun resumed(e, layout(e, "RPPO3"), config, 1);
+  TrainingRun resumed(e, layout(e, argument), config, 1);
   resumed.loadCheckpoint(dir.path("checkpoint.bin"));
   EXPECT_EQ(resumed.episodesDone(), 3);
   for (int i = 0; i < 3; ++i) resumed.trainEpisode();
   expectSameRun(straight, resumed);
   EXPECT_EQ(straight.testRewards(), resumed.testRewards());
+}
+
+TEST(TrainingRun, ResumedFromCheckpointEndsExactlyLikeAnUninterruptedRun) {
+  expectResumeIsExact(smooth(), "RPPO3");
+}
+
+TEST(TrainingRun, RandomisedTrainingPlaysOtherPlantsButEvaluatesOnTheNominalOne) {
+  const Experiment nominal = smooth();
+  const Experiment robust = Experiment::load(testing::configDir(), "smooth_robust");
+  const PpoConfig config = tinyConfig();
+  TrainingRun a(nominal, layout(nominal, "RPPO1"), config, 2);
+  TrainingRun b(robust, layout(robust, "RPPO1"), config, 2);
+  EXPECT_EQ(a.untrainedEvaluation(), b.untrainedEvaluation());
+  a.trainEpisode();
+  b.trainEpisode();
+  EXPECT_NE(a.curve()[0].training_reward, b.curve()[0].training_reward);
+  expectResumeIsExact(robust, "SPPO1");  // the plants are drawn again on resume
+}
+
+TEST(TrainingRun, SeveralEvaluationReferencesChooseTheBestActorByTheirMean) {
+  const Experiment e = smooth();
+  PpoConfig config = tinyConfig();
+  config.training.evaluation_references = 3;
+  TrainingRun run(e, layout(e, "RPPO1"), config, 2);
+  const std::vector<Reference> references = e.evaluationReferences(2, 3);
+  ASSERT_EQ(references.size(), 3u);
+  double sum = 0.0;
+  for (const Reference& reference : references) sum += run.evaluate(reference);
+  EXPECT_EQ(run.untrainedEvaluation(), sum / 3);
+  EXPECT_NE(references[0].at(50), references[1].at(50));
+  EXPECT_NE(references[0].at(50), e.evaluationReferences(3, 3)[0].at(50));
+  // One reference is the paper's: the run's own evaluation reference.
+  EXPECT_EQ(e.evaluationReferences(2, 1)[0].at(50), e.evaluationReference(2).at(50));
 }
 
 TEST(TrainingRun, CheckpointOfAnotherLayoutOrDamagedFileIsRejected) {
@@ -164,6 +197,19 @@ TEST(TrainingSweep, PaperPlanAndShards) {
   EXPECT_EQ(selectShard(jobs, 2, 4)[0].argument, jobs[1].argument);
   EXPECT_THROW(selectShard(jobs, 0, 4), std::invalid_argument);
   EXPECT_THROW(selectShard(jobs, 5, 4), std::invalid_argument);
+}
+
+TEST(TrainingSweep, BeyondPlanIsRunMajorOverItsFiveRows) {
+  const auto jobs = plan("beyond", 15);
+  ASSERT_EQ(jobs.size(), 5u * 15u);
+  EXPECT_EQ(jobs[0].experiment, "smooth");
+  EXPECT_EQ(jobs[0].argument, "SPPO1");
+  EXPECT_EQ(jobs[2].argument, "SPPO3");
+  EXPECT_EQ(jobs[4].experiment, "discontinuities_robust");
+  EXPECT_EQ(jobs[4].run, 0);
+  EXPECT_EQ(jobs[5].run, 1);
+  EXPECT_EQ(plan("paper", 2).size(), paperPlan(2).size());
+  EXPECT_THROW(plan("other", 2), std::invalid_argument);
 }
 
 }  // namespace
