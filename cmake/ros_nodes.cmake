@@ -18,6 +18,8 @@ foreach(main ${PPO_TRACKING_NODE_MAINS})
   ppo_tracking_target_options(ppo_tracking_${node})
   list(APPEND PPO_TRACKING_NODES ppo_tracking_${node})
 endforeach()
+# deployed_policy runs the C export of cmake/deployed_policy.cmake.
+target_link_libraries(ppo_tracking_deployed_policy ppo_tracking_deployed_policy_c)
 
 # Benchmarks of the graph: one bench/ros_<name>.cpp each, a node called
 # ros_<name> (started by bench/ros_bench.launch); built, never run as tests.

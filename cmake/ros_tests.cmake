@@ -11,6 +11,8 @@ add_test(NAME python_result_scripts
          COMMAND /usr/bin/python3 -m unittest discover -s ${PROJECT_SOURCE_DIR}/scripts
                  -p "test_*.py")
 
+include(cmake/export_tests.cmake)
+
 # Every launch file resolves, with every node it starts: experiment.launch in
 # each controller and mode includes all of launch/; bench/ros_bench.launch in
 # each bench.
@@ -41,7 +43,8 @@ function(ppo_tracking_rostest test_node first_test)
   endforeach()
 endfunction()
 ppo_tracking_rostest(graph_equality_test graph_equality_pi graph_equality_oracle
-                     graph_equality_policy)
+                     graph_equality_policy graph_equality_deployed)
+target_link_libraries(graph_equality_test ppo_tracking_deployed_policy_c)
 ppo_tracking_rostest(plant_rejection_test plant_rejection)
 ppo_tracking_rostest(controller_rejection_test controller_rejection)
 ppo_tracking_rostest(policy_rejection_test policy_rejection)

@@ -35,3 +35,10 @@ if(DEFINED CATKIN_PACKAGE_BIN_DESTINATION)
   set_target_properties(${PPO_TRACKING_TOOLS} ${PPO_TRACKING_BENCHES} PROPERTIES
                         RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
 endif()
+# export_policy runs the ONNX exporter from its own folder, as installed
+# (cmake/install.cmake); catkin_install_python puts a relay of it into devel
+# space, a core-only build gets a link.
+if(NOT DEFINED CATKIN_PACKAGE_BIN_DESTINATION)
+  file(CREATE_LINK ${PROJECT_SOURCE_DIR}/src/tools/export_onnx.py
+       ${CMAKE_CURRENT_BINARY_DIR}/export_onnx.py SYMBOLIC)
+endif()

@@ -1,6 +1,8 @@
 // Same numbers through ROS: episodes played through the graph in lock-step
 // give bitwise the rewards of the headless core's runEpisode on the same
-// references with the same controller.
+// references with the same controller. The deployed policy (the C export
+// compiled into the deployed_policy node) also scores as the engine's
+// policy of the same weights, within float rounding.
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 
@@ -9,10 +11,12 @@
 #include <memory>
 
 #include "../unit/temporary_directory.hpp"
+#include "deployed_policy.h"
 #include "ppo_tracking/control/episode_runner.hpp"
 #include "ppo_tracking/control/pi_controller.hpp"
 #include "ppo_tracking/control/preview_oracle.hpp"
 #include "ppo_tracking/experiment.hpp"
+#include "ppo_tracking/export/generated_policy_controller.hpp"
 #include "ppo_tracking/nodes/episode_client.hpp"
 #include "ppo_tracking/nodes/experiment_library.hpp"
 #include "ppo_tracking/nodes/parameter_reader.hpp"
@@ -32,7 +36,8 @@ using nodes::PlayedEpisode;
 std::unique_ptr<Controller> headlessController(const ParameterReader& parameters,
                                                const Experiment& experiment) {
   const DriveTrainParameters& plant = experiment.plant().drive_train;
-  const std::string controller = parameters.choice("controller", {"pi", "oracle", "policy"}, "pi");
+  const std::string controller =
+      parameters.choice("controller", {"pi", "oracle", "policy", "deployed"}, "pi");
   if (controller == "pi")
     return std::make_unique<PiController>(loadPiGains(parameters.text("gains_file")),
                                           plant.input_torque, plant.time_step);
@@ -40,6 +45,9 @@ std::unique_ptr<Controller> headlessController(const ParameterReader& parameters
     return std::make_unique<PreviewOracle>(plant, experiment.config().lag,
                                            experiment.config().reward_beta,
                                            parameters.integer("horizon", 0, 100));
+  if (controller == "deployed")
+    return std::make_unique<GeneratedPolicyController>(
+        DEPLOYED_POLICY_ARGUMENT, DEPLOYED_POLICY_HORIZON, &deployed_policy_capacity_torque);
   const TemporaryDirectory directory;
   const std::string path = directory.path("policy.weights");
   writeWeightsFile(path, test::trainedWeights(experiment, parameters.text("argument"),
@@ -80,6 +88,42 @@ TEST(GraphEquality, RewardsMatchTheHeadlessRunBitwise) {
   char difference[32];
   std::snprintf(difference, sizeof difference, "%.3g", max_difference);
   ::testing::Test::RecordProperty("max_reward_difference", difference);
+}
+
+// The graph's episodic rewards with the deployed C function against the
+// engine's PolicyController of the weights it was exported from. Not bitwise:
+// T_cap differs within float rounding (export_policy_equality bounds it per
+// step, about 1e-4 Nm), which the closed loop carries into the speeds.
+TEST(GraphEquality, DeployedPolicyScoresAsTheEngine) {
+  const ParameterReader parameters(ros::NodeHandle("~"));
+  if (parameters.text("controller", "pi") != "deployed") GTEST_SKIP() << "not the deployed policy";
+  const Experiment experiment = nodes::loadExperimentParameter(parameters);
+  PolicyController engine = loadPolicyController(parameters.text("weights_file"));
+  ASSERT_EQ(engine.name(), DEPLOYED_POLICY_ARGUMENT);
+  const std::vector<Reference> references = experiment.testReferences();
+  const int episodes = parameters.integer("episodes", 1, experiment.config().test_references);
+  const double tolerance = 1e-6;  // relative, of the episodic reward
+  TrackingEnvironment environment = experiment.makeEnvironment();
+  EpisodeClient client(ros::NodeHandle(), ros::WallDuration(10.0));
+  client.waitForServices(ros::WallDuration(20.0));
+  double worst = 0.0;
+  for (int i = 0; i < episodes; ++i) {
+    const auto index = static_cast<std::uint32_t>(i);
+    const PlayedEpisode played = client.play({"", "test", index, index + 1});
+    double graph = 0.0;
+    for (double reward : played.rewards) graph += reward;
+    const double headless = runEpisode(environment, engine, references[i]).episodic_reward;
+    const double relative = std::abs(graph - headless) / std::abs(headless);
+    EXPECT_LE(relative, tolerance) << "test reference " << i << ": " << graph << " vs " << headless;
+    worst = std::max(worst, relative);
+  }
+  ROS_INFO(
+      "deployed %s on %d test references: max relative episodic reward difference to the "
+      "engine %.3g",
+      DEPLOYED_POLICY_ARGUMENT, episodes, worst);
+  char difference[32];
+  std::snprintf(difference, sizeof difference, "%.3g", worst);
+  ::testing::Test::RecordProperty("max_relative_reward_difference", difference);
 }
 
 }  // namespace

@@ -1,0 +1,90 @@
+// Exports a trained policy for deployment: dependency-free C99 (a header and
+// a source file) and/or an ONNX model, both computing T_cap = max(0, u) from
+// the plant state and r_k .. r_k+N as the package does.
+#include <spawn.h>
+#include <stdlib.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+
+#include "ppo_tracking/export/c_export.hpp"
+#include "ppo_tracking/export/onnx_description.hpp"
+#include "ppo_tracking/io/atomic_file.hpp"
+#include "support/command_line.hpp"
+
+extern char** environ;
+
+using namespace ppo_tracking;
+namespace fs = std::filesystem;
+
+namespace {
+
+// export_onnx.py is installed beside the tool (lib/ppo_tracking/).
+fs::path onnxScript() {
+  return fs::read_symlink("/proc/self/exe").parent_path() / "export_onnx.py";
+}
+
+// Runs `/usr/bin/python3 script description output`; throws unless it exits 0.
+void runOnnxScript(const fs::path& description, const std::string& output) {
+  const std::string python = "/usr/bin/python3";
+  const std::string script = onnxScript().string();
+  const std::string description_path = description.string();
+  std::vector<char*> arguments{const_cast<char*>(python.c_str()), const_cast<char*>(script.c_str()),
+                               const_cast<char*>(description_path.c_str()),
+                               const_cast<char*>(output.c_str()), nullptr};
+  pid_t child = 0;
+  if (posix_spawn(&child, python.c_str(), nullptr, nullptr, arguments.data(), environ) != 0)
+    throw std::runtime_error("cannot start " + python + " " + script);
+  int status = 0;
+  if (waitpid(child, &status, 0) != child || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    throw std::runtime_error(script + " failed to write " + output + " (see above)");
+}
+
+void exportOnnx(const PolicyWeights& weights, const std::string& origin,
+                const std::string& output) {
+  std::string folder = (fs::temp_directory_path() / "export_policy.XXXXXX").string();
+  if (!mkdtemp(folder.data())) throw std::runtime_error("cannot create a temporary folder");
+  const OnnxDescription description = describeForOnnx(weights, origin, "parameters.f32");
+  try {
+    writeFileAtomically(folder + "/parameters.f32", description.parameters);
+    writeFileAtomically(folder + "/description.json", description.json);
+    runOnnxScript(folder + "/description.json", output);
+  } catch (...) {
+    fs::remove_all(folder);
+    throw;
+  }
+  fs::remove_all(folder);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return runTool("export_policy", [&] {
+    CommandLine cli("export_policy",
+                    "Writes a policy's mean action T_cap = max(0, u) as C99 and/or ONNX.");
+    cli.option("weights", "", "weights file of the policy (from train)")
+        .option("c", "", "folder for <name>.h and <name>.c (no C when empty)")
+        .option("onnx", "", "ONNX model file to write (no ONNX when empty)")
+        .option("name", "ppo_policy", "prefix of the C symbols, lower-case (macros: upper-case)");
+    if (!cli.parse(argc, argv)) return 0;
+    const std::string path = cli.text("weights");
+    if (path.empty()) throw CommandLineError("--weights: a weights file is needed");
+    if (cli.text("c").empty() && cli.text("onnx").empty())
+      throw CommandLineError("nothing to do: give --c and/or --onnx");
+
+    const PolicyWeights weights = readWeightsFile(path);
+    const std::string origin = fs::path(path).filename().string();
+    if (!cli.text("c").empty()) {
+      const std::string name = cli.text("name");
+      writeCExport(exportC(weights, name, origin), cli.text("c"), name);
+      std::printf("wrote %s/%s.h and %s.c\n", cli.text("c").c_str(), name.c_str(), name.c_str());
+    }
+    if (!cli.text("onnx").empty()) {
+      exportOnnx(weights, origin, cli.text("onnx"));
+      std::printf("wrote %s\n", cli.text("onnx").c_str());
+    }
+    return 0;
+  });
+}

@@ -1,0 +1,202 @@
+"""export_policy against the engine: the generated C (compiled with gcc) and
+the ONNX graph (onnx_numpy_evaluator) on every step of test references,
+played by the engine's policy controller (play_policy), within the float
+rounding bound of ppo_tracking/export/rounding_bound.hpp. Run by ctest with
+EXPORT_POLICY, PLAY_POLICY and PPO_TRACKING_SOURCE set."""
+import glob
+import os
+import re
+import shutil
+import struct
+import subprocess
+import sys
+import tempfile
+import unittest
+
+import numpy
+import onnx
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import onnx_numpy_evaluator  # noqa: E402
+
+SOURCE = os.environ.get("PPO_TRACKING_SOURCE", "")
+EXPORT_POLICY = os.environ.get("EXPORT_POLICY", "")
+PLAY_POLICY = os.environ.get("PLAY_POLICY", "")
+POLICIES = [("smooth", "smooth_CPPO_run_00"), ("smooth", "smooth_GPPO1_run_00"),
+            ("smooth", "smooth_RPPO1_run_00"), ("discontinuities", "discontinuities_RPPO3_run_00")]
+REFERENCES = 3
+WARNINGS = ["-std=c99", "-Wall", "-Wextra", "-pedantic", "-Werror"]
+
+
+def weights_path(policy):
+    return os.path.join(SOURCE, "docs", "results", "policies", policy + ".weights")
+
+
+def run(command, **kwargs):
+    return subprocess.run(command, check=True, capture_output=True, text=True, **kwargs)
+
+
+class ExportedPolicy:
+    """One policy exported to C and ONNX in a temporary folder, the C
+    compiled into the harness, and the engine's steps on test references."""
+
+    def __init__(self, experiment, policy, folder):
+        self.folder = folder
+        self.onnx = os.path.join(folder, "policy.onnx")
+        run([EXPORT_POLICY, "--weights", weights_path(policy), "--c", folder, "--onnx", self.onnx])
+        self.source = os.path.join(folder, "ppo_policy.c")
+        self.harness = os.path.join(folder, "harness")
+        run(["gcc", *WARNINGS, "-O2", "-fstack-usage", "-I", folder,
+             os.path.join(SOURCE, "test", "export", "c_harness.c"), self.source,
+             "-o", self.harness, "-lm"], cwd=folder)
+        table = run([PLAY_POLICY, weights_path(policy), os.path.join(SOURCE, "config"),
+                     experiment, str(REFERENCES)]).stdout
+        self.rows = numpy.array([[float(x) for x in line.split()] for line in table.splitlines()])
+        self.inputs = self.rows[:, :-2]
+        self.engine = self.rows[:, -2]
+        self.bound = self.rows[:, -1]
+
+    def header(self):
+        with open(os.path.join(self.folder, "ppo_policy.h"), encoding="utf-8") as f:
+            return f.read()
+
+    def macro(self, name):
+        return int(re.search(rf"#define PPO_POLICY_{name} (\d+)", self.header()).group(1))
+
+    def run_c(self, inputs):
+        """T_cap and status of the generated function for each row of inputs."""
+        text = "\n".join(" ".join(repr(float(x)) for x in row) for row in inputs) + "\n"
+        lines = run([self.harness], input=text).stdout.splitlines()
+        pairs = [line.split() for line in lines]
+        return (numpy.array([float.fromhex(t) for t, _ in pairs]),
+                numpy.array([int(s) for _, s in pairs]))
+
+
+class ExportEqualityTest(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        if not (SOURCE and EXPORT_POLICY and PLAY_POLICY):
+            raise unittest.SkipTest("EXPORT_POLICY, PLAY_POLICY, PPO_TRACKING_SOURCE unset")
+        cls.temporary = tempfile.mkdtemp(prefix="export_policy_test_")
+        cls.addClassCleanup(shutil.rmtree, cls.temporary, ignore_errors=True)
+        cls.exported = {}
+        for experiment, policy in POLICIES:
+            folder = os.path.join(cls.temporary, policy)
+            os.mkdir(folder)
+            cls.exported[policy] = ExportedPolicy(experiment, policy, folder)
+
+    def report(self, what, policy, difference, bound):
+        print(f"\n{what} {policy}: {len(difference)} steps, max |T_cap - engine| = "
+              f"{difference.max():.3g} Nm, bound {bound.min():.3g} .. {bound.max():.3g} Nm, "
+              f"max |T_cap| {numpy.abs(self.exported[policy].engine).max():.4g} Nm", end="")
+
+    def test_c_matches_the_engine_within_the_rounding_bound(self):
+        for _, policy in POLICIES:
+            with self.subTest(policy=policy):
+                exported = self.exported[policy]
+                t_cap, status = exported.run_c(exported.inputs)
+                self.assertTrue((status == 0).all())
+                difference = numpy.abs(t_cap - exported.engine)
+                self.report("C", policy, difference, exported.bound)
+                self.assertEqual(len(t_cap), REFERENCES * 100)
+                self.assertTrue((difference <= exported.bound).all(),
+                                f"worst step {difference.argmax()}: {difference.max()} > "
+                                f"{exported.bound[difference.argmax()]}")
+
+    def test_onnx_matches_the_engine_within_the_rounding_bound(self):
+        for _, policy in POLICIES:
+            with self.subTest(policy=policy):
+                exported = self.exported[policy]
+                model = onnx.load(exported.onnx)
+                onnx.checker.check_model(model, full_check=True)
+                self.assertEqual([i.name for i in model.graph.input], ["state", "horizon"])
+                self.assertEqual([o.name for o in model.graph.output], ["T_cap"])
+                t_cap = onnx_numpy_evaluator.evaluate(model, {
+                    "state": numpy.ascontiguousarray(exported.inputs[:, :2]),
+                    "horizon": numpy.ascontiguousarray(exported.inputs[:, 2:])})["T_cap"]
+                self.assertEqual(t_cap.shape, (len(exported.engine), 1))
+                difference = numpy.abs(t_cap[:, 0].astype(numpy.float64) - exported.engine)
+                self.report("ONNX", policy, difference, exported.bound)
+                self.assertTrue((difference <= exported.bound).all())
+
+    def test_non_finite_inputs_give_zero_and_the_invalid_input_status(self):
+        exported = self.exported["discontinuities_RPPO3_run_00"]
+        row = exported.inputs[0]
+        invalid = []
+        for column in range(len(row)):
+            for value in (float("nan"), float("inf"), -float("inf"), 1e300):
+                damaged = row.copy()
+                damaged[column] = value
+                invalid.append(damaged)
+        t_cap, status = exported.run_c(numpy.array(invalid))
+        self.assertTrue((t_cap == 0).all())
+        self.assertTrue((status == exported.macro("INVALID_INPUT")).all())
+        t_cap, status = exported.run_c(row[numpy.newaxis, :])
+        self.assertEqual(status[0], exported.macro("OK"))
+
+    def test_stack_use_is_within_the_stated_bound(self):
+        for _, policy in POLICIES:
+            exported = self.exported[policy]
+            # Every function of the file (the entry point and the affine
+            # helper, if not inlined): at least the deepest call chain.
+            used = 0
+            for name in glob.glob(os.path.join(exported.folder, "*ppo_policy.su")):
+                with open(name, encoding="utf-8") as f:
+                    used += sum(int(line.split("\t")[1]) for line in f)
+            self.assertLessEqual(used, exported.macro("STACK_BYTES"), policy)
+            self.assertGreater(used, 0)
+
+    def test_compiles_freestanding(self):
+        exported = self.exported["smooth_GPPO1_run_00"]
+        run(["gcc", *WARNINGS, "-O2", "-ffreestanding", "-fno-builtin", "-c", exported.source,
+             "-o", os.path.join(exported.folder, "freestanding.o")])
+
+
+def fnv1a64(data):
+    value = 0xcbf29ce484222325
+    for byte in data:
+        value = ((value ^ byte) * 0x100000001b3) & 0xFFFFFFFFFFFFFFFF
+    return value
+
+
+class ExportRefusalTest(unittest.TestCase):
+    def setUp(self):
+        if not (SOURCE and EXPORT_POLICY):
+            self.skipTest("EXPORT_POLICY, PPO_TRACKING_SOURCE unset")
+        self.folder = tempfile.mkdtemp(prefix="export_policy_refusal_")
+
+    def tearDown(self):
+        shutil.rmtree(self.folder, ignore_errors=True)
+
+    def export(self, content):
+        path = os.path.join(self.folder, "bad.weights")
+        with open(path, "wb") as f:
+            f.write(content)
+        result = subprocess.run([EXPORT_POLICY, "--weights", path, "--c", self.folder],
+                                capture_output=True, text=True)
+        self.assertEqual(result.returncode, 2)
+        self.assertFalse(os.path.exists(os.path.join(self.folder, "ppo_policy.c")))
+        return result.stderr
+
+    def original(self):
+        with open(weights_path("smooth_RPPO1_run_00"), "rb") as f:
+            return f.read()
+
+    def test_a_damaged_file_gets_the_loaders_error(self):
+        content = bytearray(self.original())
+        content[100] ^= 0xFF
+        self.assertIn("checksum mismatch (file damaged)", self.export(bytes(content)))
+        self.assertIn("truncated", self.export(self.original()[:1000]))
+
+    def test_an_unknown_layout_gets_the_loaders_error(self):
+        content = self.original()
+        header = 8 + 4 + 8  # magic, version, payload bytes
+        (payload_bytes,) = struct.unpack_from("<Q", content, 12)
+        payload = bytearray(content[header:header + payload_bytes])
+        struct.pack_into("<i", payload, 0, 7)  # argument kind 7
+        framed = content[:header] + bytes(payload) + struct.pack("<Q", fnv1a64(payload))
+        self.assertIn("unknown argument kind 7", self.export(framed))
+
+
+if __name__ == "__main__":
+    unittest.main()
