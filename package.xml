@@ -29,6 +29,9 @@
   <exec_depend>rosbag</exec_depend>
   <exec_depend>python3</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
+  <!-- the ONNX export of export_policy runs export_onnx.py -->
+  <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-onnx</exec_depend>
 
   <test_depend>roslaunch</test_depend>
   <test_depend>rostest</test_depend>

@@ -1,17 +1,17 @@
 // Times the C export of a policy (export_policy, compiled into this bench by
-// cmake/deployed_policy.cmake) against the engine's actor forward on the same
-// calls, and prints the export's code and data size (size(1) of its object).
+// cmake/deployed_policy.cmake with the rational tanh and with libm's tanhf)
+// against the engine's actor forward on the same calls, and prints the
+// exports' code and data size (size(1) of their objects).
 // Run on one core: taskset -c 1 bench_deployed_policy [--weights W] [--calls N]
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
-#include <filesystem>
-#include <memory>
 #include <string>
 #include <vector>
 
 #include "deployed_policy.h"
+#include "deployed_policy_libm.h"
 #include "ppo_tracking/control/episode_runner.hpp"
 #include "ppo_tracking/experiment.hpp"
 #include "ppo_tracking/io/config_directory.hpp"
@@ -65,11 +65,12 @@ std::vector<double> timeCalls(int calls, int distinct, double& sink, Call call) 
   return seconds;
 }
 
-void printSize(const std::string& archive) {
-  if (!std::filesystem::exists(archive)) return;
-  std::printf("size(1) of the export's object (text = code + read-only data):\n");
+void printSizes(const std::string& archives) {
+  std::printf("size -A of the exports' objects (.text: code, .rodata: the weights):\n");
   std::fflush(stdout);
-  if (std::system(("size '" + archive + "'").c_str()) != 0) std::printf("size failed\n");
+  const std::string sections = "'^(\\.text|\\.rodata|\\.data|\\.bss|.*\\.o)'";
+  if (std::system(("size -A " + archives + " | grep -E " + sections).c_str()) != 0)
+    std::printf("size failed\n");
 }
 
 }  // namespace
@@ -105,30 +106,40 @@ int main(int argc, char** argv) {
   const int distinct = static_cast<int>(inputs.size());
 
   double sink = 0;
-  const auto exported = [&](int i) {
+  const auto rational = [&](int i) {
     int status = 0;
     return static_cast<double>(deployed_policy_capacity_torque(inputs[i].state.input_speed,
                                                                inputs[i].state.output_speed,
                                                                inputs[i].horizon.data(), &status));
   };
+  const auto libm = [&](int i) {
+    int status = 0;
+    return static_cast<double>(deployed_policy_libm_capacity_torque(
+        inputs[i].state.input_speed, inputs[i].state.output_speed, inputs[i].horizon.data(),
+        &status));
+  };
   const auto forward = [&](int i) {
     return engine.capacityTorque(
         inputs[i].state, {inputs[i].horizon.data(), static_cast<int>(inputs[i].horizon.size())});
   };
-  timeCalls(2000, distinct, sink, exported);  // warm-up
+  timeCalls(2000, distinct, sink, rational);  // warm-up
+  timeCalls(2000, distinct, sink, libm);
   timeCalls(2000, distinct, sink, forward);
-  const Summary c = summarise(timeCalls(calls, distinct, sink, exported));
+  const Summary c = summarise(timeCalls(calls, distinct, sink, rational));
+  const Summary c_libm = summarise(timeCalls(calls, distinct, sink, libm));
   const Summary e = summarise(timeCalls(calls, distinct, sink, forward));
 
   std::printf("%s of %s, actor %s, %d calls each on %d steps of smooth test references\n",
               DEPLOYED_POLICY_ARGUMENT, weights.c_str(),
               engine.policy().meanNetwork().shape().describe().c_str(), calls, distinct);
-  std::printf("C export (%s):   median %.2f us, p99 %.2f us per call\n",
-              PPO_TRACKING_DEPLOYED_FLAGS, c.median_us, c.p99_us);
-  std::printf("engine forward (PolicyController, mean): median %.2f us, p99 %.2f us per call\n",
+  std::printf("C flags: %s\n", PPO_TRACKING_DEPLOYED_FLAGS);
+  std::printf("C export, rational tanh: median %.2f us, p99 %.2f us per call\n", c.median_us,
+              c.p99_us);
+  std::printf("C export, libm tanhf:    median %.2f us, p99 %.2f us per call\n", c_libm.median_us,
+              c_libm.p99_us);
+  std::printf("engine (PolicyController, mean action): median %.2f us, p99 %.2f us per call\n",
               e.median_us, e.p99_us);
-  std::printf("stack use of the C function: <= %d bytes (+ tanhf's)\n",
-              DEPLOYED_POLICY_STACK_BYTES);
-  printSize(PPO_TRACKING_DEPLOYED_ARCHIVE);
+  std::printf("stack use of the C function: <= %d bytes\n", DEPLOYED_POLICY_STACK_BYTES);
+  printSizes(PPO_TRACKING_DEPLOYED_ARCHIVES);
   return sink == 12345.0 ? 1 : 0;  // keeps the timed work observable
 }

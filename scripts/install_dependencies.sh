@@ -10,7 +10,7 @@ packages=(
   libroslib-dev librostest-dev librosbag-dev rosbash
   libeigen3-dev libceres-dev libgtest-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libxsmm-dev
   catkin-lint clang libclang-rt-14-dev
-  python3-matplotlib python3-numpy python3-yaml python3-torch
+  python3-matplotlib python3-numpy python3-yaml python3-torch python3-onnx
 )
 
 missing=()

@@ -67,7 +67,9 @@ int main(int argc, char** argv) {
     cli.option("weights", "", "weights file of the policy (from train)")
         .option("c", "", "folder for <name>.h and <name>.c (no C when empty)")
         .option("onnx", "", "ONNX model file to write (no ONNX when empty)")
-        .option("name", "ppo_policy", "prefix of the C symbols, lower-case (macros: upper-case)");
+        .option("name", "ppo_policy", "prefix of the C symbols, lower-case (macros: upper-case)")
+        .option("tanh", "rational",
+                "tanh in the C: rational (the engine's approximation, no library) or libm (tanhf)");
     if (!cli.parse(argc, argv)) return 0;
     const std::string path = cli.text("weights");
     if (path.empty()) throw CommandLineError("--weights: a weights file is needed");
@@ -78,7 +80,11 @@ int main(int argc, char** argv) {
     const std::string origin = fs::path(path).filename().string();
     if (!cli.text("c").empty()) {
       const std::string name = cli.text("name");
-      writeCExport(exportC(weights, name, origin), cli.text("c"), name);
+      const std::string tanh = cli.text("tanh");
+      if (tanh != "rational" && tanh != "libm")
+        throw CommandLineError("--tanh: expected rational or libm, got '" + tanh + "'");
+      writeCExport(exportC(weights, name, origin, tanh == "libm" ? CTanh::Libm : CTanh::Rational),
+                   cli.text("c"), name);
       std::printf("wrote %s/%s.h and %s.c\n", cli.text("c").c_str(), name.c_str(), name.c_str());
     }
     if (!cli.text("onnx").empty()) {

@@ -24,6 +24,11 @@ EXPORT_POLICY = os.environ.get("EXPORT_POLICY", "")
 PLAY_POLICY = os.environ.get("PLAY_POLICY", "")
 POLICIES = [("smooth", "smooth_CPPO_run_00"), ("smooth", "smooth_GPPO1_run_00"),
             ("smooth", "smooth_RPPO1_run_00"), ("discontinuities", "discontinuities_RPPO3_run_00")]
+# The C with the default tanh (rational) for every policy, with libm's tanhf
+# for one; "<policy> <tanh>" names an export.
+EXPORTS = [(experiment, policy, "rational") for experiment, policy in POLICIES] + [
+    ("discontinuities", "discontinuities_RPPO3_run_00", "libm")]
+TANH_ULPS = 8  # kTanhUlps of rounding_bound.hpp
 REFERENCES = 3
 WARNINGS = ["-std=c99", "-Wall", "-Wextra", "-pedantic", "-Werror"]
 
@@ -37,13 +42,16 @@ def run(command, **kwargs):
 
 
 class ExportedPolicy:
-    """One policy exported to C and ONNX in a temporary folder, the C
-    compiled into the harness, and the engine's steps on test references."""
+    """One policy exported to C (and ONNX, with the rational tanh) in a
+    temporary folder, the C compiled into the harness, and the engine's steps
+    on test references."""
 
-    def __init__(self, experiment, policy, folder):
+    def __init__(self, experiment, policy, tanh, folder):
         self.folder = folder
         self.onnx = os.path.join(folder, "policy.onnx")
-        run([EXPORT_POLICY, "--weights", weights_path(policy), "--c", folder, "--onnx", self.onnx])
+        onnx_option = ["--onnx", self.onnx] if tanh == "rational" else []
+        run([EXPORT_POLICY, "--weights", weights_path(policy), "--c", folder, "--tanh", tanh,
+             *onnx_option])
         self.source = os.path.join(folder, "ppo_policy.c")
         self.harness = os.path.join(folder, "harness")
         run(["gcc", *WARNINGS, "-O2", "-fstack-usage", "-I", folder,
@@ -80,24 +88,23 @@ class ExportEqualityTest(unittest.TestCase):
         cls.temporary = tempfile.mkdtemp(prefix="export_policy_test_")
         cls.addClassCleanup(shutil.rmtree, cls.temporary, ignore_errors=True)
         cls.exported = {}
-        for experiment, policy in POLICIES:
-            folder = os.path.join(cls.temporary, policy)
+        for experiment, policy, tanh in EXPORTS:
+            folder = os.path.join(cls.temporary, f"{policy}_{tanh}")
             os.mkdir(folder)
-            cls.exported[policy] = ExportedPolicy(experiment, policy, folder)
+            cls.exported[f"{policy} {tanh}"] = ExportedPolicy(experiment, policy, tanh, folder)
 
-    def report(self, what, policy, difference, bound):
-        print(f"\n{what} {policy}: {len(difference)} steps, max |T_cap - engine| = "
+    def report(self, what, key, difference, bound):
+        print(f"\n{what} {key}: {len(difference)} steps, max |T_cap - engine| = "
               f"{difference.max():.3g} Nm, bound {bound.min():.3g} .. {bound.max():.3g} Nm, "
-              f"max |T_cap| {numpy.abs(self.exported[policy].engine).max():.4g} Nm", end="")
+              f"max |T_cap| {numpy.abs(self.exported[key].engine).max():.4g} Nm", end="")
 
     def test_c_matches_the_engine_within_the_rounding_bound(self):
-        for _, policy in POLICIES:
-            with self.subTest(policy=policy):
-                exported = self.exported[policy]
+        for key, exported in self.exported.items():
+            with self.subTest(export=key):
                 t_cap, status = exported.run_c(exported.inputs)
                 self.assertTrue((status == 0).all())
                 difference = numpy.abs(t_cap - exported.engine)
-                self.report("C", policy, difference, exported.bound)
+                self.report("C", key, difference, exported.bound)
                 self.assertEqual(len(t_cap), REFERENCES * 100)
                 self.assertTrue((difference <= exported.bound).all(),
                                 f"worst step {difference.argmax()}: {difference.max()} > "
@@ -105,8 +112,9 @@ class ExportEqualityTest(unittest.TestCase):
 
     def test_onnx_matches_the_engine_within_the_rounding_bound(self):
         for _, policy in POLICIES:
-            with self.subTest(policy=policy):
-                exported = self.exported[policy]
+            key = f"{policy} rational"
+            with self.subTest(export=key):
+                exported = self.exported[key]
                 model = onnx.load(exported.onnx)
                 onnx.checker.check_model(model, full_check=True)
                 self.assertEqual([i.name for i in model.graph.input], ["state", "horizon"])
@@ -116,11 +124,11 @@ class ExportEqualityTest(unittest.TestCase):
                     "horizon": numpy.ascontiguousarray(exported.inputs[:, 2:])})["T_cap"]
                 self.assertEqual(t_cap.shape, (len(exported.engine), 1))
                 difference = numpy.abs(t_cap[:, 0].astype(numpy.float64) - exported.engine)
-                self.report("ONNX", policy, difference, exported.bound)
+                self.report("ONNX", key, difference, exported.bound)
                 self.assertTrue((difference <= exported.bound).all())
 
     def test_non_finite_inputs_give_zero_and_the_invalid_input_status(self):
-        exported = self.exported["discontinuities_RPPO3_run_00"]
+        exported = self.exported["discontinuities_RPPO3_run_00 rational"]
         row = exported.inputs[0]
         invalid = []
         for column in range(len(row)):
@@ -135,21 +143,33 @@ class ExportEqualityTest(unittest.TestCase):
         self.assertEqual(status[0], exported.macro("OK"))
 
     def test_stack_use_is_within_the_stated_bound(self):
-        for _, policy in POLICIES:
-            exported = self.exported[policy]
+        for key, exported in self.exported.items():
             # Every function of the file (the entry point and the affine
             # helper, if not inlined): at least the deepest call chain.
             used = 0
             for name in glob.glob(os.path.join(exported.folder, "*ppo_policy.su")):
                 with open(name, encoding="utf-8") as f:
                     used += sum(int(line.split("\t")[1]) for line in f)
-            self.assertLessEqual(used, exported.macro("STACK_BYTES"), policy)
+            self.assertLessEqual(used, exported.macro("STACK_BYTES"), key)
             self.assertGreater(used, 0)
 
-    def test_compiles_freestanding(self):
-        exported = self.exported["smooth_GPPO1_run_00"]
-        run(["gcc", *WARNINGS, "-O2", "-ffreestanding", "-fno-builtin", "-c", exported.source,
-             "-o", os.path.join(exported.folder, "freestanding.o")])
+    def test_the_rational_tanh_is_within_the_bounds_assumption(self):
+        exported = self.exported["smooth_RPPO1_run_00 rational"]
+        program = os.path.join(exported.folder, "tanh_harness")
+        run(["gcc", "-std=c99", "-O2", "-I", exported.folder,
+             os.path.join(SOURCE, "test", "export", "tanh_harness.c"), "-o", program, "-lm"])
+        worst = float(run([program]).stdout)
+        print(f"\nrational tanh: max error {worst} ulp", end="")
+        self.assertLessEqual(worst, TANH_ULPS)
+
+    def test_compiles_freestanding_and_the_rational_tanh_needs_no_library(self):
+        for key, exported in self.exported.items():
+            with self.subTest(export=key):
+                objects = os.path.join(exported.folder, "freestanding.o")
+                run(["gcc", *WARNINGS, "-O2", "-ffreestanding", "-fno-builtin", "-c",
+                     exported.source, "-o", objects])
+                undefined = run(["nm", "-u", objects]).stdout.split()
+                self.assertEqual(undefined, ["U", "tanhf"] if key.endswith("libm") else [])
 
 
 def fnv1a64(data):

@@ -13,8 +13,15 @@ namespace ppo_tracking {
 // arrays (hexadecimal literals: the same bits as the weights file). The
 // function builds the argument as ArgumentLayout::build does (in double,
 // then rounded to float), runs the mean network in float and returns T_cap
-// = max(0, u). It needs <math.h> (tanhf, isfinite) and no other library, no
-// allocation and no global state; its stack use is stated in the header.
+// = max(0, u). No allocation, no global state, its stack use stated in the
+// header; of <math.h> it uses isfinite, and tanhf with CTanh::Libm.
+//
+// tanh: Rational is the engine's own algorithm (Eigen 3.4's rational
+// approximation), branch-free so that a layer's loop vectorises, and needs
+// no library at all; Libm calls the target's tanhf (2 ulp in glibc; one
+// call per hidden unit).
+enum class CTanh { Rational, Libm };
+
 struct CExport {
   std::string header;  // <name>.h
   std::string source;  // <name>.c
@@ -24,7 +31,8 @@ struct CExport {
 // prefixes every symbol and (upper-cased) every macro. `origin` is named in
 // the files' comment. Throws std::invalid_argument for a bad name, an
 // unknown argument kind or a non-finite parameter (naming layer and index).
-CExport exportC(const PolicyWeights& weights, const std::string& name, const std::string& origin);
+CExport exportC(const PolicyWeights& weights, const std::string& name, const std::string& origin,
+                CTanh tanh = CTanh::Rational);
 
 // Writes <directory>/<name>.h and <name>.c atomically.
 void writeCExport(const CExport& exported, const std::string& directory, const std::string& name);

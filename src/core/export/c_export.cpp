@@ -17,7 +17,7 @@ namespace {
 
 // Per call, besides the argument and the two layer buffers: the frame,
 // saved registers and the loop variables (gcc -fstack-usage reports 16 to
-// 48 bytes on x86-64); tanhf's own use comes on top.
+// 48 bytes on x86-64); tanhf's own use (CTanh::Libm) comes on top.
 constexpr int kFrameAllowance = 128;
 
 void checkName(const std::string& name) {
@@ -96,11 +96,43 @@ void writeArray(std::ostringstream& out, const std::string& array, Eigen::Index 
   out << "\n};\n\n";
 }
 
-std::string activationCode(Activation activation, const std::string& buffer, int outputs) {
+// Eigen 3.4's generic_fast_tanh_float without FMA (MPL-2.0; its clamp is
+// where the approximation reaches 1): what the engine's tanh computes.
+const char* const kRationalTanh =
+    R"(/* tanh(z) as the engine computes it: Eigen 3.4's 13/6-degree rational
+   approximation (generic_fast_tanh_float), a couple of ulps from tanh,
+   branch-free so that a layer's loop vectorises. NaN stays NaN. */
+static float NAME_tanh(float z) {
+  const float c = 7.90531110763549805f;
+  const float x = z > c ? c : (z < -c ? -c : z);
+  const float x2 = x * x;
+  float p = x2 * -2.76076847742355e-16f + 2.00018790482477e-13f;
+  float q = x2 * 1.19825839466702e-06f + 1.18534705686654e-04f;
+  p = x2 * p + -8.60467152213735e-11f;
+  p = x2 * p + 5.12229709037114e-08f;
+  p = x2 * p + 1.48572235717979e-05f;
+  p = x2 * p + 6.37261928875436e-04f;
+  p = x2 * p + 4.89352455891786e-03f;
+  p = x * p;
+  q = x2 * q + 2.26843463243900e-03f;
+  q = x2 * q + 4.89352518554385e-03f;
+  return z < 0.0004f && z > -0.0004f ? z : p / q;
+}
+
+)";
+
+std::string tanhFunction(const std::string& name) {
+  std::string code = kRationalTanh;
+  code.replace(code.find("NAME_tanh"), 9, name + "_tanh");
+  return code;
+}
+
+std::string activationCode(Activation activation, const std::string& buffer, int outputs,
+                           const std::string& tanh) {
   const std::string loop = "  for (i = 0; i < " + std::to_string(outputs) + "; ++i) ";
   switch (activation) {
     case Activation::Tanh:
-      return loop + buffer + "[i] = tanhf(" + buffer + "[i]);\n";
+      return loop + buffer + "[i] = " + tanh + "(" + buffer + "[i]);\n";
     case Activation::Relu:
       return loop + buffer + "[i] = " + buffer + "[i] > 0.0f ? " + buffer + "[i] : 0.0f;\n";
     case Activation::NegativeRelu:
@@ -118,6 +150,7 @@ struct Layout {
   const MlpShape& shape;
   int width;  // largest layer output
   int stack_bytes;
+  CTanh tanh;
 };
 
 std::string signature(const Layout& l) {
@@ -135,19 +168,24 @@ std::string headerText(const Layout& l, const std::string& origin) {
       << "\n   on the argument " << l.argument.name()
       << " (PROTOCOL.md), centred by w_in = " << l.argument.centring().input_speed
       << ", w_out = " << l.argument.centring().output_speed << ".\n\n"
-      << "   Plain C99 with <math.h> (tanhf, isfinite): no allocation, no global\n"
-      << "   state (the weights are static const), re-entrant. Compiles warning-free with\n"
-      << "   gcc -std=c99 -Wall -Wextra -pedantic, also with -ffreestanding -fno-builtin\n"
-      << "   (link the target's libm for tanhf). Do not use -ffast-math: it removes the\n"
-      << "   isfinite checks. The argument is computed in IEEE double (FLT_EVAL_METHOD 0,\n"
-      << "   as on SSE and ARM VFP) and rounded to float, as ppo_tracking does. */\n"
+      << "   Plain C99: no allocation, no global state (the weights are static const),\n"
+      << "   re-entrant. Of <math.h> it uses isfinite"
+      << (l.tanh == CTanh::Libm ? " and tanhf (link libm)" : " only (a macro: no library)") << ".\n"
+      << "   Compiles warning-free with gcc -std=c99 -Wall -Wextra -pedantic, also with\n"
+      << "   -ffreestanding -fno-builtin"
+      << (l.tanh == CTanh::Libm ? " (the target's libm provides tanhf)" : " -nostdlib")
+      << ". Do not use -ffast-math: it\n"
+      << "   removes the isfinite checks. The argument is computed in IEEE double\n"
+      << "   (FLT_EVAL_METHOD 0, as on SSE and ARM VFP) and rounded to float, as\n"
+      << "   ppo_tracking does. */\n"
       << "#ifndef " << l.macro << "_H\n#define " << l.macro << "_H\n\n"
       << "#ifdef __cplusplus\nextern \"C\" {\n#endif\n\n"
       << "#define " << l.macro << "_ARGUMENT \"" << l.argument.name() << "\"\n"
       << "#define " << l.macro << "_ORIGIN \"" << origin << "\"\n"
       << "#define " << l.macro << "_HORIZON " << n << " /* N */\n"
       << "#define " << l.macro << "_REFERENCE_VALUES " << n + 1 << " /* r_k .. r_k+N */\n"
-      << "/* Upper bound of the function's stack use in bytes, tanhf's excluded: the\n"
+      << "/* Upper bound of the function's stack use in bytes"
+      << (l.tanh == CTanh::Libm ? ", tanhf's excluded" : "") << ": the\n"
       << "   argument and two layer buffers of " << l.width << " floats, plus " << kFrameAllowance
       << " for the frame. */\n"
       << "#define " << l.macro << "_STACK_BYTES " << l.stack_bytes << "\n\n"
@@ -183,17 +221,19 @@ std::string sourceText(const Layout& l, const Mlp<float>& actor, const std::stri
                [&](Eigen::Index k) { return weight.data()[k]; });
     writeArray(out, prefix + "_bias", bias.size(), [&](Eigen::Index k) { return bias[k]; });
   }
-  out << "/* z = W a + b */\n"
+  if (l.tanh == CTanh::Rational) out << tanhFunction(l.name);
+  out << "/* z = W a + b, the bias added last as the engine adds it */\n"
       << "static void " << l.name
       << "_affine(const float* weight, const float* bias, int inputs, int outputs,\n"
       << std::string(l.name.size() + 20, ' ') << "const float* a, float* z) {\n"
       << "  int i, j;\n"
-      << "  for (j = 0; j < outputs; ++j) z[j] = bias[j];\n"
-      << "  for (i = 0; i < inputs; ++i) {\n"
+      << "  for (j = 0; j < outputs; ++j) z[j] = weight[j] * a[0];\n"
+      << "  for (i = 1; i < inputs; ++i) {\n"
       << "    const float a_i = a[i];\n"
       << "    const float* column = weight + (long)i * outputs;\n"
       << "    for (j = 0; j < outputs; ++j) z[j] += column[j] * a_i;\n"
-      << "  }\n}\n\n";
+      << "  }\n"
+      << "  for (j = 0; j < outputs; ++j) z[j] += bias[j];\n}\n\n";
   out << signature(l) << " {\n"
       << "  float argument[" << recipe.size() << "];\n"
       << "  float even[" << l.width << "]; /* outputs of layers 0, 2, ... */\n"
@@ -213,7 +253,8 @@ std::string sourceText(const Layout& l, const Mlp<float>& actor, const std::stri
     out << "  " << l.name << "_affine(" << prefix << "_weight, " << prefix << "_bias, "
         << l.shape.layerInputs(layer) << ", " << l.shape.layerOutputs(layer) << ", " << input
         << ", " << output << ");\n"
-        << activationCode(l.shape.activations[layer], output, l.shape.layerOutputs(layer));
+        << activationCode(l.shape.activations[layer], output, l.shape.layerOutputs(layer),
+                          l.tanh == CTanh::Libm ? "tanhf" : l.name + "_tanh");
     input = output;
   }
   out << "  u = " << input << "[0];\n"
@@ -227,7 +268,8 @@ std::string sourceText(const Layout& l, const Mlp<float>& actor, const std::stri
 
 }  // namespace
 
-CExport exportC(const PolicyWeights& weights, const std::string& name, const std::string& origin) {
+CExport exportC(const PolicyWeights& weights, const std::string& name, const std::string& origin,
+                CTanh tanh) {
   checkName(name);
   const ArgumentLayout argument(weights.argument_kind, weights.horizon, weights.centring);
   const MlpShape& shape = weights.actor.shape();
@@ -239,7 +281,7 @@ CExport exportC(const PolicyWeights& weights, const std::string& name, const std
   const int width = *std::max_element(shape.sizes.begin() + 1, shape.sizes.end());
   const int stack_bytes =
       static_cast<int>(sizeof(float)) * (argument.dimension() + 2 * width) + kFrameAllowance;
-  const Layout layout{name, upper(name), argument, shape, width, stack_bytes};
+  const Layout layout{name, upper(name), argument, shape, width, stack_bytes, tanh};
   const std::string described = printable(origin);
   return {headerText(layout, described), sourceText(layout, weights.actor, described)};
 }
