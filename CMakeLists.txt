@@ -37,7 +37,6 @@ if(PPO_TRACKING_CORE_ONLY)
   include(GoogleTest)
   gtest_discover_tests(ppo_tracking_unit_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
                        DISCOVERY_TIMEOUT 60)
-  include(cmake/export_tests.cmake)
 else()
   include(cmake/ros_nodes.cmake)
   include(cmake/install.cmake)

@@ -3,7 +3,6 @@ the ONNX graph (onnx_numpy_evaluator) on every step of test references,
 played by the engine's policy controller (play_policy), within the float
 rounding bound of ppo_tracking/export/rounding_bound.hpp. Run by ctest with
 EXPORT_POLICY, PLAY_POLICY and PPO_TRACKING_SOURCE set."""
-import glob
 import os
 import re
 import shutil
@@ -54,7 +53,7 @@ class ExportedPolicy:
              *onnx_option])
         self.source = os.path.join(folder, "ppo_policy.c")
         self.harness = os.path.join(folder, "harness")
-        run(["gcc", *WARNINGS, "-O2", "-fstack-usage", "-I", folder,
+        run(["gcc", *WARNINGS, "-O2", "-I", folder,
              os.path.join(SOURCE, "test", "export", "c_harness.c"), self.source,
              "-o", self.harness, "-lm"], cwd=folder)
         table = run([PLAY_POLICY, weights_path(policy), os.path.join(SOURCE, "config"),
@@ -142,16 +141,22 @@ class ExportEqualityTest(unittest.TestCase):
         t_cap, status = exported.run_c(row[numpy.newaxis, :])
         self.assertEqual(status[0], exported.macro("OK"))
 
+    def stack_use(self, exported, options):
+        """gcc -fstack-usage of every function of the export (the entry point
+        and its helpers, if not inlined): at least the deepest call chain."""
+        folder = os.path.join(exported.folder, "stack" + "".join(options).replace("=", ""))
+        os.mkdir(folder)
+        run(["gcc", *WARNINGS, *options, "-fstack-usage", "-c", exported.source], cwd=folder)
+        with open(os.path.join(folder, "ppo_policy.su"), encoding="utf-8") as f:
+            return sum(int(line.split("\t")[1]) for line in f)
+
     def test_stack_use_is_within_the_stated_bound(self):
         for key, exported in self.exported.items():
-            # Every function of the file (the entry point and the affine
-            # helper, if not inlined): at least the deepest call chain.
-            used = 0
-            for name in glob.glob(os.path.join(exported.folder, "*ppo_policy.su")):
-                with open(name, encoding="utf-8") as f:
-                    used += sum(int(line.split("\t")[1]) for line in f)
-            self.assertLessEqual(used, exported.macro("STACK_BYTES"), key)
-            self.assertGreater(used, 0)
+            for options in (["-O0"], ["-O2"], ["-O3", "-march=native"]):
+                with self.subTest(export=key, options=options):
+                    used = self.stack_use(exported, options)
+                    self.assertLessEqual(used, exported.macro("STACK_BYTES"))
+                    self.assertGreater(used, 4 * 400)  # a buffer of the first layer
 
     def test_the_rational_tanh_is_within_the_bounds_assumption(self):
         exported = self.exported["smooth_RPPO1_run_00 rational"]

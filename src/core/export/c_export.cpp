@@ -16,9 +16,10 @@ namespace ppo_tracking {
 namespace {
 
 // Per call, besides the argument and the two layer buffers: the frame,
-// saved registers and the loop variables (gcc -fstack-usage reports 16 to
-// 48 bytes on x86-64); tanhf's own use (CTanh::Libm) comes on top.
-constexpr int kFrameAllowance = 128;
+// saved registers, spills and the realignment for wide vectors (gcc
+// -fstack-usage on x86-64: 20 to 190 bytes from -O0 to -O3 -march=native);
+// tanhf's own use (CTanh::Libm) comes on top.
+constexpr int kFrameAllowance = 256;
 
 void checkName(const std::string& name) {
   const bool valid = !name.empty() && !std::isdigit(static_cast<unsigned char>(name[0])) &&
@@ -148,7 +149,8 @@ struct Layout {
   std::string macro;  // macro prefix
   ArgumentLayout argument;
   const MlpShape& shape;
-  int width;  // largest layer output
+  int even_width;  // largest output of layers 0, 2, ...
+  int odd_width;   // of layers 1, 3, ... (1 when there are none)
   int stack_bytes;
   CTanh tanh;
 };
@@ -186,8 +188,8 @@ std::string headerText(const Layout& l, const std::string& origin) {
       << "#define " << l.macro << "_REFERENCE_VALUES " << n + 1 << " /* r_k .. r_k+N */\n"
       << "/* Upper bound of the function's stack use in bytes"
       << (l.tanh == CTanh::Libm ? ", tanhf's excluded" : "") << ": the\n"
-      << "   argument and two layer buffers of " << l.width << " floats, plus " << kFrameAllowance
-      << " for the frame. */\n"
+      << "   argument and the layer buffers of " << l.even_width << " and " << l.odd_width
+      << " floats, plus " << kFrameAllowance << " for the frame. */\n"
       << "#define " << l.macro << "_STACK_BYTES " << l.stack_bytes << "\n\n"
       << "/* *status after a call */\n"
       << "#define " << l.macro << "_OK 0\n"
@@ -236,8 +238,8 @@ std::string sourceText(const Layout& l, const Mlp<float>& actor, const std::stri
       << "  for (j = 0; j < outputs; ++j) z[j] += bias[j];\n}\n\n";
   out << signature(l) << " {\n"
       << "  float argument[" << recipe.size() << "];\n"
-      << "  float even[" << l.width << "]; /* outputs of layers 0, 2, ... */\n"
-      << "  float odd[" << l.width << "];  /* outputs of layers 1, 3, ... */\n"
+      << "  float even[" << l.even_width << "]; /* outputs of layers 0, 2, ... */\n"
+      << "  float odd[" << l.odd_width << "];  /* outputs of layers 1, 3, ... */\n"
       << "  float u;\n  int i;\n";
   for (std::size_t i = 0; i < recipe.size(); ++i)
     out << "  argument[" << i << "] = (float)(" << termCode(recipe[i].minuend) << " - "
@@ -278,10 +280,13 @@ CExport exportC(const PolicyWeights& weights, const std::string& name, const std
                                 std::to_string(argument.dimension()) + " entries of " +
                                 argument.name() + " to one action");
   checkFinite(weights.actor);
-  const int width = *std::max_element(shape.sizes.begin() + 1, shape.sizes.end());
+  int widths[2] = {1, 1};  // of the even and the odd layers' buffer
+  for (int layer = 0; layer < shape.layers(); ++layer)
+    widths[layer % 2] = std::max(widths[layer % 2], shape.layerOutputs(layer));
   const int stack_bytes =
-      static_cast<int>(sizeof(float)) * (argument.dimension() + 2 * width) + kFrameAllowance;
-  const Layout layout{name, upper(name), argument, shape, width, stack_bytes, tanh};
+      static_cast<int>(sizeof(float)) * (argument.dimension() + widths[0] + widths[1]) +
+      kFrameAllowance;
+  const Layout layout{name, upper(name), argument, shape, widths[0], widths[1], stack_bytes, tanh};
   const std::string described = printable(origin);
   return {headerText(layout, described), sourceText(layout, weights.actor, described)};
 }

@@ -21,8 +21,8 @@ TEST(CExport, DeclaresTheLayoutAndStatesItsStack) {
   const CExport exported = exportC(smallPolicy(), "my_policy", "test.weights");
   EXPECT_NE(exported.header.find("#define MY_POLICY_ARGUMENT \"RPPO1\""), std::string::npos);
   EXPECT_NE(exported.header.find("#define MY_POLICY_REFERENCE_VALUES 2"), std::string::npos);
-  // argument (3) and two buffers of the widest layer (4) in floats, + 128
-  EXPECT_NE(exported.header.find("#define MY_POLICY_STACK_BYTES 172"), std::string::npos);
+  // argument (3), the buffers of layers 0 (4) and 1 (1) in floats, + 256
+  EXPECT_NE(exported.header.find("#define MY_POLICY_STACK_BYTES 288"), std::string::npos);
   EXPECT_NE(exported.source.find("float my_policy_capacity_torque("), std::string::npos);
   // 0.25f as an exact hexadecimal literal
   EXPECT_NE(exported.source.find("0x1p-2f"), std::string::npos);

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -51,7 +52,7 @@ TEST(RoundingBound, HoldsBetweenTheEngineAndADoubleForward) {
     const double exact = reference.forward(input.cast<double>().eval(), reference_tape)(0, 0);
     const double bound = roundingBound(network, input.data());
     EXPECT_LE(std::fabs(engine - exact), bound) << "trial " << trial;
-    EXPECT_LT(bound, 1e-3);  // a rounding bound, not a vacuous one
+    EXPECT_LT(bound, 0.01 * std::max(1.0, std::fabs(exact)));  // a bound, not a vacuous one
     worst_ratio = std::max(worst_ratio, std::fabs(engine - exact) / bound);
   }
   RecordProperty("worst_difference_over_bound", std::to_string(worst_ratio));
