@@ -32,6 +32,9 @@ foreach(tanh rational libm)
   if(PPO_TRACKING_NATIVE)
     target_compile_options(ppo_tracking_${name}_c PRIVATE -march=native)
   endif()
+  # The generated header's folder in the build tree, for the node, the bench
+  # and the rostest that link the export (the header is not installed).
+  #catkin_lint: ignore_once missing_directory external_interface_path
   target_include_directories(ppo_tracking_${name}_c PUBLIC ${PPO_TRACKING_DEPLOYED_DIR})
   target_link_libraries(ppo_tracking_${name}_c PUBLIC m)
 endforeach()

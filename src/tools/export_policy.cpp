@@ -13,6 +13,7 @@
 #include "ppo_tracking/export/onnx_description.hpp"
 #include "ppo_tracking/io/atomic_file.hpp"
 #include "support/command_line.hpp"
+#include "support/tool_options.hpp"
 
 extern char** environ;
 
@@ -61,35 +62,22 @@ void exportOnnx(const PolicyWeights& weights, const std::string& origin,
 }  // namespace
 
 int main(int argc, char** argv) {
-  return runTool("export_policy", [&] {
-    CommandLine cli("export_policy",
-                    "Writes a policy's mean action T_cap = max(0, u) as C99 and/or ONNX.");
-    cli.option("weights", "", "weights file of the policy (from train)")
-        .option("c", "", "folder for <name>.h and <name>.c (no C when empty)")
-        .option("onnx", "", "ONNX model file to write (no ONNX when empty)")
-        .option("name", "ppo_policy", "prefix of the C symbols, lower-case (macros: upper-case)")
-        .option("tanh", "rational",
-                "tanh in the C: rational (the engine's approximation, no library) or libm (tanhf)");
-    if (!cli.parse(argc, argv)) return 0;
-    const std::string path = cli.text("weights");
-    if (path.empty()) throw CommandLineError("--weights: a weights file is needed");
-    if (cli.text("c").empty() && cli.text("onnx").empty())
+  CLI::App app{"", "export_policy"};
+  ExportPolicyOptions o;
+  declareOptions(app, o);
+  return runTool(app, argc, argv, [&] {
+    if (o.c.empty() && o.onnx.empty())
       throw CommandLineError("nothing to do: give --c and/or --onnx");
-
-    const PolicyWeights weights = readWeightsFile(path);
-    const std::string origin = fs::path(path).filename().string();
-    if (!cli.text("c").empty()) {
-      const std::string name = cli.text("name");
-      const std::string tanh = cli.text("tanh");
-      if (tanh != "rational" && tanh != "libm")
-        throw CommandLineError("--tanh: expected rational or libm, got '" + tanh + "'");
-      writeCExport(exportC(weights, name, origin, tanh == "libm" ? CTanh::Libm : CTanh::Rational),
-                   cli.text("c"), name);
-      std::printf("wrote %s/%s.h and %s.c\n", cli.text("c").c_str(), name.c_str(), name.c_str());
+    const PolicyWeights weights = readWeightsFile(o.weights);
+    const std::string origin = fs::path(o.weights).filename().string();
+    if (!o.c.empty()) {
+      const CTanh tanh = o.tanh == "libm" ? CTanh::Libm : CTanh::Rational;
+      writeCExport(exportC(weights, o.name, origin, tanh), o.c, o.name);
+      std::printf("wrote %s/%s.h and %s.c\n", o.c.c_str(), o.name.c_str(), o.name.c_str());
     }
-    if (!cli.text("onnx").empty()) {
-      exportOnnx(weights, origin, cli.text("onnx"));
-      std::printf("wrote %s\n", cli.text("onnx").c_str());
+    if (!o.onnx.empty()) {
+      exportOnnx(weights, origin, o.onnx);
+      std::printf("wrote %s\n", o.onnx.c_str());
     }
     return 0;
   });

@@ -1,29 +1,24 @@
 #include "ppo_tracking/export/onnx_description.hpp"
 
+#include "../io/json_text.hpp"
 #include "ppo_tracking/export/argument_recipe.hpp"
-#include "ppo_tracking/io/json_writer.hpp"
 
 namespace ppo_tracking {
 
 namespace {
 
-void writeTerm(JsonWriter& out, const ArgumentTerm& term) {
-  out.beginObject().key("source");
+nlohmann::ordered_json termJson(const ArgumentTerm& term) {
   switch (term.source) {
     case ArgumentTerm::Source::OutputSpeed:
-      out.value("output_speed");
-      break;
+      return {{"source", "output_speed"}};
     case ArgumentTerm::Source::InputSpeed:
-      out.value("input_speed");
-      break;
+      return {{"source", "input_speed"}};
     case ArgumentTerm::Source::Reference:
-      out.value("reference").key("index").value(term.reference_index);
-      break;
+      return {{"source", "reference"}, {"index", term.reference_index}};
     case ArgumentTerm::Source::Constant:
-      out.value("constant").key("value").value(term.constant);
-      break;
+      return {{"source", "constant"}, {"value", term.constant}};
   }
-  out.endObject();
+  return {};
 }
 
 }  // namespace
@@ -32,42 +27,28 @@ OnnxDescription describeForOnnx(const PolicyWeights& weights, const std::string&
                                 const std::string& parameters_file) {
   const ArgumentLayout argument(weights.argument_kind, weights.horizon, weights.centring);
   const MlpShape& shape = weights.actor.shape();
-  JsonWriter out;
-  out.beginObject()
-      .key("origin")
-      .value(origin)
-      .key("argument")
-      .value(argument.name())
-      .key("horizon")
-      .value(argument.horizon())
-      .key("entries")
-      .beginArray();
-  for (const ArgumentEntry& entry : argumentRecipe(argument)) {
-    out.beginObject().key("minuend");
-    writeTerm(out, entry.minuend);
-    out.key("subtrahend");
-    writeTerm(out, entry.subtrahend);
-    out.endObject();
-  }
-  out.endArray().key("layers").beginArray();
+  nlohmann::ordered_json entries = nlohmann::ordered_json::array();
+  for (const ArgumentEntry& entry : argumentRecipe(argument))
+    entries.push_back(
+        {{"minuend", termJson(entry.minuend)}, {"subtrahend", termJson(entry.subtrahend)}});
+  nlohmann::ordered_json layers = nlohmann::ordered_json::array();
   for (int l = 0; l < shape.layers(); ++l)
-    out.beginObject()
-        .key("inputs")
-        .value(shape.layerInputs(l))
-        .key("outputs")
-        .value(shape.layerOutputs(l))
-        .key("activation")
-        .value(activationName(shape.activations[l]))
-        .key("weight_offset")
-        .value(static_cast<long>(shape.weightOffset(l)))
-        .key("bias_offset")
-        .value(static_cast<long>(shape.biasOffset(l)))
-        .endObject();
-  out.endArray().key("parameters").value(parameters_file).endObject();
+    layers.push_back({{"inputs", shape.layerInputs(l)},
+                      {"outputs", shape.layerOutputs(l)},
+                      {"activation", activationName(shape.activations[l])},
+                      {"weight_offset", shape.weightOffset(l)},
+                      {"bias_offset", shape.biasOffset(l)}});
+  const nlohmann::ordered_json description{{"origin", origin},
+                                           {"argument", argument.name()},
+                                           {"horizon", argument.horizon()},
+                                           {"entries", entries},
+                                           {"layers", layers},
+                                           {"parameters", parameters_file}};
   const auto& parameters = weights.actor.parameters();
   // The host's byte order: little-endian on x86-64 and ARM, as BinaryReader assumes.
-  return {out.str(), std::string(reinterpret_cast<const char*>(parameters.data()),
-                                 sizeof(float) * static_cast<std::size_t>(parameters.size()))};
+  return {jsonText(description),
+          std::string(reinterpret_cast<const char*>(parameters.data()),
+                      sizeof(float) * static_cast<std::size_t>(parameters.size()))};
 }
 
 }  // namespace ppo_tracking
