@@ -25,6 +25,7 @@ endif()
 include(cmake/compile_options.cmake)
 include(cmake/core.cmake)
 include(cmake/tools.cmake)
+include(cmake/deployed_policy.cmake)
 
 if(PPO_TRACKING_CORE_ONLY)
   enable_testing()

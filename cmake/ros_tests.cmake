@@ -11,6 +11,8 @@ add_test(NAME python_result_scripts
          COMMAND /usr/bin/python3 -m unittest discover -s ${PROJECT_SOURCE_DIR}/scripts
                  -p "test_*.py")
 
+include(cmake/export_tests.cmake)
+
 # The package's catkin hygiene: no catkin_lint warning or error (notices
 # aside; the build folder of the README's workspace is not part of it).
 add_test(NAME catkin_lint COMMAND catkin_lint -W1 --strict --skip-path build ${PROJECT_SOURCE_DIR})
@@ -47,7 +49,8 @@ function(ppo_tracking_rostest test_node first_test)
   endforeach()
 endfunction()
 ppo_tracking_rostest(graph_equality_test graph_equality_pi graph_equality_pi_next
-                     graph_equality_oracle graph_equality_policy)
+                     graph_equality_oracle graph_equality_policy graph_equality_deployed)
+target_link_libraries(graph_equality_test ppo_tracking_deployed_policy_c)
 ppo_tracking_rostest(plant_rejection_test plant_rejection)
 ppo_tracking_rostest(controller_rejection_test controller_rejection)
 ppo_tracking_rostest(policy_rejection_test policy_rejection)

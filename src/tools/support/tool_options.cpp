@@ -73,6 +73,19 @@ void declareOptions(CLI::App& app, TraceOptions& o) {
   app.add_option("--output", o.output, "CSV to write (default: results/<experiment>/trace.csv)");
 }
 
+void declareOptions(CLI::App& app, ExportPolicyOptions& o) {
+  app.description("Writes a policy's mean action T_cap = max(0, u) as C99 and/or ONNX.");
+  app.add_option("--weights", o.weights, "weights file of the policy (from train)")->required();
+  app.add_option("--c", o.c, "folder for <name>.h and <name>.c (no C when empty)");
+  app.add_option("--onnx", o.onnx, "ONNX model file to write (no ONNX when empty)");
+  app.add_option("--name", o.name, "prefix of the C symbols, lower-case (macros: upper-case)")
+      ->capture_default_str();
+  app.add_option("--tanh", o.tanh,
+                 "tanh in the C: rational (the engine's approximation, no library) or libm")
+      ->check(CLI::IsMember({"rational", "libm"}))
+      ->capture_default_str();
+}
+
 void declareOptions(CLI::App& app, TrainOptions& o) {
   app.description(
       "Trains PPO runs of the paper's protocol. Finished runs are skipped, interrupted runs "

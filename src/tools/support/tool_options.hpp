@@ -61,6 +61,15 @@ struct TrainOptions {
 };
 void declareOptions(CLI::App& app, TrainOptions& options);
 
+struct ExportPolicyOptions {
+  std::string weights;
+  std::string c;     // folder for <name>.h and <name>.c; empty: no C
+  std::string onnx;  // model file; empty: no ONNX
+  std::string name = "ppo_policy";
+  std::string tanh = "rational";
+};
+void declareOptions(CLI::App& app, ExportPolicyOptions& options);
+
 // The runs --plan or --experiment, --arguments, --first-run and `runs`
 // name, before --shard. Run indices stay in [0, kMaxRunIndex]; an argument
 // layout named twice is an error (two writers of one run folder).

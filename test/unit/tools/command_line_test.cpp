@@ -122,5 +122,15 @@ TEST(CommandLine, OracleHorizonsHaveALimit) {
     EXPECT_THROW(parseOracleHorizons(bad), CommandLineError) << bad;
 }
 
+TEST(CommandLine, ExportPolicyNeedsWeightsAndKnowsTwoTanhs) {
+  const ExportPolicyOptions given = parsed<ExportPolicyOptions>({"--weights", "p.weights"});
+  EXPECT_EQ(given.name, "ppo_policy");
+  EXPECT_EQ(given.tanh, "rational");
+  EXPECT_EQ(parsed<ExportPolicyOptions>({"--weights", "w", "--tanh", "libm"}).tanh, "libm");
+  EXPECT_NE(parseError<ExportPolicyOptions>({}).find("--weights"), std::string::npos);
+  EXPECT_NE(parseError<ExportPolicyOptions>({"--weights", "w", "--tanh", "tanhf"}).find("--tanh"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace ppo_tracking
