@@ -15,7 +15,10 @@ endif()
 # Core-only builds (no ROS): the sanitizer job, and anyone who only wants the
 # headless tools. The default is the full catkin package.
 option(PPO_TRACKING_CORE_ONLY "Build the ROS-agnostic core, its tools and unit tests only" OFF)
-option(PPO_TRACKING_NATIVE "Optimise for this machine's CPU (-march=native)" ON)
+# Off by default: a build must run on any x86-64 CPU (libxsmm picks the
+# instruction set of the network products at run time). On, the binaries need
+# this machine's instruction set and numbers differ in the last bits.
+option(PPO_TRACKING_NATIVE "Compile for this machine's CPU (-march=native)" OFF)
 option(PPO_TRACKING_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 if(NOT PPO_TRACKING_CORE_ONLY)
@@ -33,6 +36,7 @@ if(PPO_TRACKING_CORE_ONLY)
   add_executable(ppo_tracking_unit_tests ${PPO_TRACKING_UNIT_TEST_SOURCES})
   target_link_libraries(ppo_tracking_unit_tests ppo_tracking_core GTest::gtest_main)
   ppo_tracking_unit_test_options(ppo_tracking_unit_tests)
+  ppo_tracking_add_epoch_autograd_tests()
   include(GoogleTest)
   gtest_discover_tests(ppo_tracking_unit_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
                        DISCOVERY_TIMEOUT 60)

@@ -1,24 +1,30 @@
-// Times the PPO epoch (Algorithm 1's inner loop) of ppo_tracking against the
-// same epoch in PyTorch (bench/ppo_update_torch.py), one core each.
+// Times the PPO epoch (Algorithm 1's inner loop) of ppo_tracking, with its
+// products on libxsmm and on Eigen only, against the same epoch in PyTorch
+// (bench/ppo_update_torch.py) on the default BLAS and on OpenBLAS, one core
+// each; the share of the matrix products in our epoch; the projected times of
+// one run and of the protocol.
 //   bench_ppo_update [--epochs N] [--dimension D] [--torch-script PATH]
+// Run it pinned (taskset -c 1): every figure is the best of several rounds.
 
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <vector>
 
+#include "ppo_tracking/ppo/matrix_products.hpp"
 #include "ppo_tracking/ppo/ppo_agent.hpp"
 
 namespace {
 
+using ppo_tracking::Activation;
 using ppo_tracking::MlpShape;
 using ppo_tracking::PpoAgent;
 using ppo_tracking::PpoHyperParameters;
 using ppo_tracking::Random;
 using ppo_tracking::ReplayBuffer;
-using Clock = std::chrono::steady_clock;
 
 // One Zen 5 core as given for this machine: 2 x 512-bit FMA per cycle
 // (64 FP32 FLOP) at 3.5 GHz. (A register-only FMA loop runs faster at boost
@@ -27,6 +33,9 @@ constexpr double kCorePeakGflops = 225.0;
 // Paper: 2000 episodes x 100 steps, each episode followed by 100 epochs.
 constexpr double kRunEpochs = 200000;
 constexpr double kRunSteps = 200000;
+// PROTOCOL.md: 165 runs, on this machine's 2 cores.
+constexpr double kProtocolRuns = 165;
+constexpr double kProtocolCores = 2;
 
 double forwardFlopsPerSample(const MlpShape& shape) {
   double flops = 0;
@@ -50,24 +59,103 @@ double flopsPerEpoch(const PpoAgent& agent) {
                   forwardFlopsPerSample(actor) + backwardFlopsPerSample(actor));
 }
 
-double secondsSince(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
+// CPU time of this thread: the cores are shared, and wall time would count
+// the time other processes run on ours.
+double cpuSeconds() {
+  timespec now;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+  return now.tv_sec + 1e-9 * now.tv_nsec;
 }
 
-// Runs the PyTorch script; returns its epochs/s, or a negative value.
-double torchEpochsPerSecond(const std::string& script, int epochs, int dimension) {
+// Runs the PyTorch script on `blas` (default or openblas); returns its
+// epochs/s, or a negative value.
+double torchEpochsPerSecond(const std::string& script, const std::string& blas, int epochs,
+                            int dimension) {
   if (!std::filesystem::exists(script)) return -1;
   const std::string command = "env -u OPENBLAS_CORETYPE -u OPENBLAS_L2_SIZE /usr/bin/python3 '" +
-                              script + "' --epochs " + std::to_string(epochs) + " --dimension " +
-                              std::to_string(dimension) + " 2>/dev/null";
+                              script + "' --blas " + blas + " --epochs " + std::to_string(epochs) +
+                              " --dimension " + std::to_string(dimension) + " 2>/dev/null";
   std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
   if (!pipe) return -1;
-  char line[512];
+  char line[1024];
   double rate = -1;
   while (std::fgets(line, sizeof line, pipe.get())) {
     std::sscanf(line, "epochs_per_second: %lf", &rate);
   }
   return rate;
+}
+
+// Time rounds of `work` and keep the fastest, the one least disturbed by
+// other work (caches, frequency). Returns calls per CPU second of that round.
+template <typename Work>
+double bestRate(int calls_per_round, Work&& work) {
+  double best = 1e300;
+  for (int round = 0; round < 10; ++round) {
+    const double start = cpuSeconds();
+    for (int i = 0; i < calls_per_round; ++i) work();
+    best = std::min(best, cpuSeconds() - start);
+  }
+  return calls_per_round / best;
+}
+
+// One product of the epoch, on operands of its shape.
+struct Product {
+  enum Kind { Forward, WeightGradient, InputGradient } kind;
+  Eigen::MatrixXf a, b, c;
+  Eigen::VectorXf bias;
+  Activation activation = Activation::Linear;
+};
+
+// The products of one epoch (see flopsPerEpoch) of a network on `columns`
+// samples, appended to `products`.
+void addProducts(const MlpShape& shape, int columns, bool backward,
+                 std::vector<Product>& products) {
+  for (int l = 0; l < shape.layers(); ++l) {
+    const int in = shape.layerInputs(l), out = shape.layerOutputs(l);
+    products.push_back({Product::Forward, Eigen::MatrixXf::Random(out, in),
+                        Eigen::MatrixXf::Random(in, columns), Eigen::MatrixXf(out, columns),
+                        Eigen::VectorXf::Random(out), shape.activations[l]});
+    if (!backward) continue;
+    products.push_back({Product::WeightGradient,
+                        Eigen::MatrixXf::Random(out, columns),
+                        Eigen::MatrixXf::Random(in, columns),
+                        Eigen::MatrixXf(out, in),
+                        {}});
+    if (l > 0)
+      products.push_back({Product::InputGradient,
+                          Eigen::MatrixXf::Random(out, in),
+                          Eigen::MatrixXf::Random(out, columns),
+                          Eigen::MatrixXf(in, columns),
+                          {}});
+  }
+}
+
+void run(std::vector<Product>& products) {
+  using Products = ppo_tracking::MatrixProducts<float>;
+  for (Product& p : products) {
+    switch (p.kind) {
+      case Product::Forward:
+        Products::multiply(p.a, p.b, p.bias.data(), p.activation, p.c);
+        break;
+      case Product::WeightGradient:
+        Products::multiplyByTransposed(p.a, p.b, p.c);
+        break;
+      case Product::InputGradient:
+        Products::multiplyTransposed(p.a, p.b, p.c);
+        break;
+    }
+  }
+}
+
+// Epochs per second of a fresh agent on `buffer`.
+double epochsPerSecond(int dimension, const ReplayBuffer& buffer, int epochs_per_round,
+                       float& sink) {
+  const PpoHyperParameters parameters;
+  PpoAgent agent(dimension, parameters);
+  Random random(2);
+  for (int h = 0; h < 50; ++h) agent.update(buffer, random);  // warm-up (and JIT)
+  return bestRate(epochs_per_round,
+                  [&] { sink += static_cast<float>(agent.update(buffer, random).critic_loss); });
 }
 
 }  // namespace
@@ -107,47 +195,57 @@ int main(int argc, char** argv) {
   }
 
   const int acting_steps = 20000;
-  auto start = Clock::now();
+  const double start = cpuSeconds();
   float sink = 0;
   for (int k = 0; k < acting_steps; ++k) sink += agent.act(argument, true, random).action;
-  const double seconds_per_step = secondsSince(start) / acting_steps;
+  const double seconds_per_step = (cpuSeconds() - start) / acting_steps;
 
-  for (int h = 0; h < 50; ++h) agent.update(buffer, random);  // warm-up
-  // The cores are shared: time rounds and keep the fastest, the one least
-  // disturbed by other work.
-  const int rounds = 10;
-  const int epochs_per_round = std::max(1, epochs / rounds);
-  double best_round = 1e300, total = 0;
-  for (int round = 0; round < rounds; ++round) {
-    start = Clock::now();
-    for (int h = 0; h < epochs_per_round; ++h)
-      sink += static_cast<float>(agent.update(buffer, random).critic_loss);
-    const double seconds = secondsSince(start);
-    best_round = std::min(best_round, seconds);
-    total += seconds;
-  }
-  const double ours = epochs_per_round / best_round;
-  const double mean_rate = rounds * epochs_per_round / total;
+  const int epochs_per_round = std::max(1, epochs / 10);
+  const std::string target = ppo_tracking::productDispatchTarget();
+  const double ours = epochsPerSecond(dimension, buffer, epochs_per_round, sink);
+  ppo_tracking::useProductBackend(ppo_tracking::ProductBackend::Eigen);
+  const double eigen = epochsPerSecond(dimension, buffer, epochs_per_round, sink);
+  ppo_tracking::useProductBackend(ppo_tracking::ProductBackend::Libxsmm);
+
+  const PpoHyperParameters& p = agent.hyperParameters();
+  const MlpShape& critic = agent.critic().shape();
+  const MlpShape& actor = agent.policy().meanNetwork().shape();
+  std::vector<Product> critic_products, actor_products;
+  addProducts(critic, p.batch_size, true, critic_products);       // V(s), backward
+  addProducts(critic, p.batch_size, false, critic_products);      // V'(s')
+  addProducts(critic, 2 * p.batch_size, false, critic_products);  // V on [s | s']
+  addProducts(actor, p.batch_size, true, actor_products);
+  const double product_rate = bestRate(epochs_per_round, [&] {
+    run(critic_products);
+    run(actor_products);
+  });
   const double gflops = flopsPerEpoch(agent) * ours / 1e9;
 
-  std::printf("PPO epoch: batch %d, networks %s and %s\n", parameters.batch_size,
-              agent.policy().meanNetwork().shape().describe().c_str(),
-              agent.critic().shape().describe().c_str());
+  std::printf("PPO epoch: batch %d, networks %s and %s\n", p.batch_size, actor.describe().c_str(),
+              critic.describe().c_str());
   std::printf("matrix products per epoch: %.1f MFLOP\n", flopsPerEpoch(agent) / 1e6);
-  std::printf("ours:    %.1f epochs/s (best of %d rounds of %d epochs; mean %.1f)\n", ours, rounds,
-              epochs_per_round, mean_rate);
-  const double torch = torchEpochsPerSecond(torch_script, std::max(200, epochs / 5), dimension);
-  if (torch > 0) {
-    std::printf("PyTorch: %.1f epochs/s\n", torch);
-    std::printf("ratio:   %.2f x PyTorch\n", ours / torch);
-  } else {
-    std::printf("PyTorch: not available\n");
+  std::printf("ours, libxsmm (%s): %.1f epochs/s (best of 10 rounds of %d epochs)\n",
+              target.c_str(), ours, epochs_per_round);
+  std::printf("ours, Eigen only:    %.1f epochs/s\n", eigen);
+  const int torch_epochs = std::max(200, epochs / 5);
+  for (const char* blas : {"default", "openblas"}) {
+    const double torch = torchEpochsPerSecond(torch_script, blas, torch_epochs, dimension);
+    if (torch > 0) {
+      std::printf("PyTorch, %-8s BLAS: %.1f epochs/s; ours %.2f x, Eigen only %.2f x\n", blas,
+                  torch, ours / torch, eigen / torch);
+    } else {
+      std::printf("PyTorch, %-8s BLAS: not available\n", blas);
+    }
   }
   std::printf("ours:    %.1f GFLOP/s = %.0f%% of one core's FP32 peak (%.0f GFLOP/s)\n", gflops,
               100 * gflops / kCorePeakGflops, kCorePeakGflops);
+  std::printf("matrix products alone: %.1f epochs/s = %.0f%% of the epoch (%.1f GFLOP/s)\n",
+              product_rate, 100 * ours / product_rate, flopsPerEpoch(agent) * product_rate / 1e9);
   std::printf("acting:  %.2f us per step (actor forward, one sample)\n", seconds_per_step * 1e6);
   const double run_seconds = kRunEpochs / ours + kRunSteps * seconds_per_step;
   std::printf("one full run (%.0f epochs + %.0f steps): %.0f s = %.1f min\n", kRunEpochs, kRunSteps,
               run_seconds, run_seconds / 60);
+  std::printf("the protocol (%.0f runs on %.0f cores): %.1f h\n", kProtocolRuns, kProtocolCores,
+              kProtocolRuns * run_seconds / kProtocolCores / 3600);
   return sink == 12345.0f ? 1 : 0;  // keeps the timed work observable
 }

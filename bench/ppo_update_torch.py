@@ -3,12 +3,23 @@
 One epoch: sample 100 of 10,000 transitions, critic step on the TD error
 against the target critic, advantage (lambda = 0) from the updated critic,
 actor step on the clipped surrogate plus entropy bonus, and a soft target
-update after every 2nd epoch. Prints "epochs_per_second: <x>".
+update after every 2nd epoch. Prints the BLAS library PyTorch loaded and
+"epochs_per_second: <x>".
+
+--blas default runs on the system's libblas.so.3 (Debian's alternative:
+ATLAS here). --blas openblas fetches Debian's libopenblas0-pthread with
+`apt-get download` into a cache folder outside the source tree (once),
+extracts it with dpkg-deb and runs itself again with LD_LIBRARY_PATH on its
+openblas-pthread folder and OPENBLAS_NUM_THREADS=1.
 """
 import argparse
 import copy
+import glob
 import math
+import os
+import subprocess
 import sys
+import tempfile
 import time
 
 try:
@@ -29,12 +40,48 @@ def network(dimension, head):
                          nn.Linear(300, 1), head)
 
 
+OPENBLAS_PACKAGE = "libopenblas0-pthread"
+
+
+def openblas_folder():
+    """The openblas-pthread folder of the extracted Debian package."""
+    cache = os.path.join(os.environ.get("XDG_CACHE_HOME", tempfile.gettempdir()),
+                         "ppo_tracking_openblas")
+    folder = glob.glob(os.path.join(cache, "root", "usr", "lib", "*", "openblas-pthread"))
+    if folder:
+        return folder[0]
+    os.makedirs(cache, exist_ok=True)
+    subprocess.run(["apt-get", "download", OPENBLAS_PACKAGE], cwd=cache, check=True,
+                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    package = sorted(glob.glob(os.path.join(cache, OPENBLAS_PACKAGE + "_*.deb")))[-1]
+    subprocess.run(["dpkg-deb", "-x", package, os.path.join(cache, "root")], check=True)
+    return glob.glob(os.path.join(cache, "root", "usr", "lib", "*", "openblas-pthread"))[0]
+
+
+def run_on_openblas():
+    """Runs this script again with OpenBLAS as libblas.so.3; returns its exit status."""
+    environment = dict(os.environ, OPENBLAS_NUM_THREADS="1", PPO_TRACKING_TORCH_BLAS="openblas")
+    environment["LD_LIBRARY_PATH"] = ":".join(
+        filter(None, [openblas_folder(), os.environ.get("LD_LIBRARY_PATH")]))
+    arguments = [a for a in sys.argv[1:] if a not in ("--blas", "openblas")]
+    return subprocess.run([sys.executable, sys.argv[0]] + arguments, env=environment).returncode
+
+
+def loaded_blas():
+    with open("/proc/self/maps") as maps:
+        names = {line.split()[-1] for line in maps if "blas" in line or "atlas" in line}
+    return ", ".join(sorted(os.path.realpath(n) for n in names if n.startswith("/"))) or "none"
+
+
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--dimension", type=int, default=4)
     parser.add_argument("--epochs", type=int, default=1000)
     parser.add_argument("--warmup", type=int, default=50)
+    parser.add_argument("--blas", choices=["default", "openblas"], default="default")
     args = parser.parse_args()
+    if args.blas == "openblas" and os.environ.get("PPO_TRACKING_TORCH_BLAS") != "openblas":
+        sys.exit(run_on_openblas())
 
     torch.set_num_threads(1)
     torch.manual_seed(0)
@@ -98,12 +145,18 @@ def main():
 
     for h in range(1, args.warmup + 1):
         epoch(h)
-    start = time.perf_counter()
-    for h in range(1, args.epochs + 1):
-        epoch(h)
-    elapsed = time.perf_counter() - start
-    print(f"torch {torch.__version__}, threads {torch.get_num_threads()}")
-    print(f"epochs_per_second: {args.epochs / elapsed:.3f}")
+    # As bench_ppo_update times ours: CPU time of this thread (the cores are
+    # shared), best of 10 rounds.
+    rounds, per_round = 10, max(1, args.epochs // 10)
+    elapsed, h = float("inf"), args.warmup
+    for _ in range(rounds):
+        start = time.thread_time()
+        for _ in range(per_round):
+            h += 1
+            epoch(h)
+        elapsed = min(elapsed, time.thread_time() - start)
+    print(f"torch {torch.__version__}, threads {torch.get_num_threads()}, BLAS {loaded_blas()}")
+    print(f"epochs_per_second: {per_round / elapsed:.3f}")
 
 
 if __name__ == "__main__":

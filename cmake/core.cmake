@@ -1,13 +1,23 @@
-# The ROS-agnostic core: Eigen, Ceres and the standard library only. Shared,
-# so that downstream packages and the nodes link one copy.
+# The ROS-agnostic core: Eigen, Ceres, libxsmm and the standard library only.
+# Shared, so that downstream packages and the nodes link one copy.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Ceres REQUIRED)
 find_package(Threads REQUIRED)
+# libxsmm (Debian libxsmm-dev: static, position-independent) JIT-compiles the
+# network products for the CPU it runs on; linked privately, its headers stay
+# out of ours. libxsmmnoblas stands in for the BLAS it would fall back to
+# (we call only its JIT kernels; Eigen is our fallback).
+find_path(LIBXSMM_INCLUDE_DIR libxsmm.h REQUIRED)
+find_library(LIBXSMM_LIBRARY xsmm REQUIRED)
+find_library(LIBXSMM_NOBLAS_LIBRARY xsmmnoblas REQUIRED)
 
 file(GLOB_RECURSE PPO_TRACKING_CORE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/core/*.cpp)
 add_library(ppo_tracking_core SHARED ${PPO_TRACKING_CORE_SOURCES})
 target_include_directories(ppo_tracking_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
 target_link_libraries(ppo_tracking_core PUBLIC Eigen3::Eigen Ceres::ceres Threads::Threads)
+target_include_directories(ppo_tracking_core SYSTEM PRIVATE ${LIBXSMM_INCLUDE_DIR})
+target_link_libraries(ppo_tracking_core PRIVATE ${LIBXSMM_LIBRARY} ${LIBXSMM_NOBLAS_LIBRARY}
+                                                ${CMAKE_DL_LIBS} rt m)
 ppo_tracking_target_options(ppo_tracking_core)
 if(PPO_TRACKING_NATIVE)
   # Eigen's alignment depends on the instruction set: everything that links

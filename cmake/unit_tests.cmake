@@ -7,3 +7,18 @@ function(ppo_tracking_unit_test_options target)
   target_compile_definitions(${target} PRIVATE
                              PPO_TRACKING_TEST_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 endfunction()
+
+# One PPO epoch (and a few in a row) of the engine against PyTorch autograd:
+# a driver dumps the engine's numbers, test/autograd/ppo_epoch_autograd_test.py
+# replays the epochs in PyTorch (Debian python3-torch) and compares them.
+function(ppo_tracking_add_epoch_autograd_tests)
+  add_executable(ppo_epoch_dump ${PROJECT_SOURCE_DIR}/test/autograd/ppo_epoch_dump.cpp)
+  find_package(nlohmann_json 3 REQUIRED)
+  target_link_libraries(ppo_epoch_dump ppo_tracking_core nlohmann_json::nlohmann_json)
+  ppo_tracking_target_options(ppo_epoch_dump)
+  foreach(backend libxsmm eigen)
+    add_test(NAME ppo_epoch_autograd_${backend}
+             COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/autograd/ppo_epoch_autograd_test.py
+                     $<TARGET_FILE:ppo_epoch_dump> --backend ${backend})
+  endforeach()
+endfunction()

@@ -38,6 +38,10 @@ class Adam {
   void step(Scalar* parameters, const Scalar* gradient);
   void step(std::initializer_list<Segment> segments);
 
+  // Bias-uncorrected moments of the last step (zero before the first).
+  const Eigen::Matrix<Scalar, Eigen::Dynamic, 1>& firstMoment() const { return first_moment_; }
+  const Eigen::Matrix<Scalar, Eigen::Dynamic, 1>& secondMoment() const { return second_moment_; }
+
   // Moments and step count, for checkpoints.
   void saveState(BinaryWriter& out) const;
   void loadState(BinaryReader& in);

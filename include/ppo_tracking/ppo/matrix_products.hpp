@@ -1,15 +1,32 @@
 #pragma once
 
+#include <string>
+
 #include <Eigen/Core>
 
 #include "ppo_tracking/ppo/activation.hpp"
 
 namespace ppo_tracking {
 
+// Which code computes the float products. libxsmm JIT-compiles a kernel per
+// shape for the instruction set it finds at run time (LIBXSMM_TARGET
+// overrides it); Eigen is what the build's flags give (SSE2 by default).
+enum class ProductBackend { Libxsmm, Eigen };
+
+// For the whole process (benches and tests compare the two); Libxsmm unless set.
+void useProductBackend(ProductBackend backend);
+ProductBackend productBackend();
+
+// The code path the float products of this process take: libxsmm's target
+// ("hsw", "skx", "cpx", ...) or "eigen". Results are bitwise reproducible
+// for one value of this (same build), not across values.
+std::string productDispatchTarget();
+
 // The three dense products of a network's forward and backward pass, into
-// preallocated column-major destinations of the right size (no allocation).
-// float runs a hand-written AVX-512 kernel when the build has AVX-512
-// (see matrix_products.cpp), double (gradient checks) runs Eigen.
+// preallocated column-major destinations of the right size. float runs
+// libxsmm kernels for products of at least 16 rows and 2 columns (single
+// samples and row vectors stay with Eigen's matrix-vector code); double
+// (gradient checks) runs Eigen.
 template <typename Scalar>
 struct MatrixProducts {
   using Matrix = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;

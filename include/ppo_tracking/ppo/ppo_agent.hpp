@@ -46,6 +46,14 @@ class PpoAgent {
   Mlp<float>& targetCritic() { return target_critic_; }
   const Mlp<float>& targetCritic() const { return target_critic_; }
 
+  // What the last epoch computed (laid out like the parameters they belong
+  // to) and the optimisers' moments: compared with autograd by the tests.
+  const Eigen::VectorXf& criticGradient() const { return critic_gradient_; }
+  const Eigen::VectorXf& actorGradient() const { return actor_gradient_; }
+  float logStdGradient() const { return log_std_gradient_; }
+  const Adam<float>& actorOptimiser() const { return actor_optimiser_; }  // actor, then log std
+  const Adam<float>& criticOptimiser() const { return critic_optimiser_; }
+
   // Networks, optimiser moments and epoch count, for checkpoints (a resumed
   // run continues bitwise); loadState needs an agent of the same shapes.
   void saveState(BinaryWriter& out) const;
@@ -75,6 +83,7 @@ class PpoAgent {
   MlpTape<float> single_critic_tape_;  // value()
   Eigen::MatrixXf td_targets_, d_values_, td_errors_, advantages_, d_means_;
   Eigen::VectorXf critic_gradient_, actor_gradient_;
+  float log_std_gradient_ = 0;
 };
 
 }  // namespace ppo_tracking

@@ -71,9 +71,11 @@ class TrainingRun {
   std::vector<double> testRewards() const;
 
   // Complete state for an exact resume (agent, optimisers, buffer, random
-  // streams, best actor, curve).
+  // streams, best actor, curve). The resume is exact on the same product
+  // dispatch target (productDispatchTarget()) only: loadCheckpoint returns a
+  // warning when the checkpoint was written on another, else "".
   void saveCheckpoint(const std::string& path) const;
-  void loadCheckpoint(const std::string& path);
+  [[nodiscard]] std::string loadCheckpoint(const std::string& path);
 
  private:
   void buildArgument(TrackingEnvironment& environment, Eigen::VectorXf& out);

@@ -1,6 +1,8 @@
 #include "ppo_tracking/control/nonnegative_least_squares.hpp"
 
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 namespace ppo_tracking {
 
@@ -20,22 +22,32 @@ Eigen::VectorXd solvePassive(const Eigen::MatrixXd& a, const Eigen::VectorXd& b,
   return x;
 }
 
+[[noreturn]] void failAtCap(const char* loop, int cap, Eigen::Index rows, Eigen::Index columns) {
+  throw std::runtime_error("non-negative least squares (" + std::to_string(rows) + " x " +
+                           std::to_string(columns) + "): no solution within " +
+                           std::to_string(cap) + " " + loop + " iterations");
+}
+
 }  // namespace
 
-Eigen::VectorXd solveNonnegativeLeastSquares(const Eigen::MatrixXd& a, const Eigen::VectorXd& b) {
+Eigen::VectorXd solveNonnegativeLeastSquares(const Eigen::MatrixXd& a, const Eigen::VectorXd& b,
+                                             int max_iterations) {
   const int n = static_cast<int>(a.cols());
+  const int cap = max_iterations > 0 ? max_iterations : 3 * n + 10;
   const double tolerance = 1e-12 * (1.0 + a.norm() * b.norm());
   Eigen::VectorXd x = Eigen::VectorXd::Zero(n);
   Eigen::Array<bool, Eigen::Dynamic, 1> passive =
       Eigen::Array<bool, Eigen::Dynamic, 1>::Constant(n, false);
-  for (int outer = 0; outer < 3 * n + 10; ++outer) {
+  for (int outer = 0;; ++outer) {
     const Eigen::VectorXd w = a.transpose() * (b - a * x);
     int best = -1;
     for (int j = 0; j < n; ++j)
       if (!passive(j) && w(j) > tolerance && (best < 0 || w(j) > w(best))) best = j;
-    if (best < 0) break;
+    if (best < 0) return x;  // the Karush-Kuhn-Tucker conditions hold
+    if (outer == cap) failAtCap("outer", cap, a.rows(), n);
     passive(best) = true;
-    for (int inner = 0; inner < 3 * n + 10; ++inner) {
+    for (int inner = 0;; ++inner) {
+      if (inner == cap) failAtCap("inner", cap, a.rows(), n);
       const Eigen::VectorXd z = solvePassive(a, b, passive);
       bool feasible = true;
       for (int j = 0; j < n; ++j) feasible = feasible && (!passive(j) || z(j) > 0.0);
@@ -55,7 +67,6 @@ Eigen::VectorXd solveNonnegativeLeastSquares(const Eigen::MatrixXd& a, const Eig
         }
     }
   }
-  return x;
 }
 
 }  // namespace ppo_tracking

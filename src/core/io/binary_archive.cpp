@@ -40,11 +40,9 @@ BinaryReader::BinaryReader(const std::string& content, const char (&magic)[9],
                             name_ + ": bad magic (expected '" + std::string(magic) + "')");
   if (content.size() < kHeaderBytes)
     throw BinaryFormatError(Reason::Truncated, name_ + ": truncated inside its header");
-  std::uint32_t stored_version;
-  std::uint64_t payload_bytes;
-  std::memcpy(&stored_version, content.data() + kMagicBytes, sizeof stored_version);
-  std::memcpy(&payload_bytes, content.data() + kMagicBytes + sizeof stored_version,
-              sizeof payload_bytes);
+  const auto stored_version = binary_detail::decode<std::uint32_t>(content.data() + kMagicBytes);
+  const auto payload_bytes =
+      binary_detail::decode<std::uint64_t>(content.data() + kMagicBytes + sizeof stored_version);
   if (stored_version != version)
     throw BinaryFormatError(Reason::UnsupportedVersion,
                             name_ + ": format version " + std::to_string(stored_version) +
@@ -58,8 +56,8 @@ BinaryReader::BinaryReader(const std::string& content, const char (&magic)[9],
   if (payload_bytes != available - sizeof(std::uint64_t))
     throw BinaryFormatError(Reason::Malformed, name_ + ": unexpected bytes after the checksum");
   payload_ = content.substr(kHeaderBytes, payload_bytes);
-  std::uint64_t checksum;
-  std::memcpy(&checksum, content.data() + kHeaderBytes + payload_bytes, sizeof checksum);
+  const auto checksum =
+      binary_detail::decode<std::uint64_t>(content.data() + kHeaderBytes + payload_bytes);
   if (checksum != fnv1a64(payload_.data(), payload_.size()))
     throw BinaryFormatError(Reason::BadChecksum, name_ + ": checksum mismatch (file damaged)");
 }

@@ -114,14 +114,13 @@ void PpoAgent::estimateAdvantages() {
 void PpoAgent::updateActor(PpoDiagnostics& diagnostics) {
   Mlp<float>& actor = policy_.meanNetwork();
   const auto means = actor.forward(batch_.states(), actor_tape_);
-  float d_loss_d_log_std = 0;
   const SurrogateStatistics<float> surrogate = clippedSurrogate<float>(
       means, policy_.logStd(), batch_.actions, batch_.log_probabilities, advantages_,
-      {parameters_.clip, parameters_.entropy_coefficient}, d_means_, d_loss_d_log_std);
+      {parameters_.clip, parameters_.entropy_coefficient}, d_means_, log_std_gradient_);
   actor.backward(actor_tape_, d_means_, actor_gradient_);
   actor_optimiser_.step(
       {{actor.parameters().data(), actor_gradient_.data(), actor_gradient_.size()},
-       {&policy_.logStd(), &d_loss_d_log_std, 1}});
+       {&policy_.logStd(), &log_std_gradient_, 1}});
   diagnostics.actor_objective = surrogate.objective;
   diagnostics.mean_ratio = surrogate.mean_ratio;
   diagnostics.clip_fraction = surrogate.clip_fraction;

@@ -2,6 +2,7 @@
 // a resumed run ends bitwise like an uninterrupted one.
 #include "ppo_tracking/io/atomic_file.hpp"
 #include "ppo_tracking/io/binary_archive.hpp"
+#include "ppo_tracking/ppo/matrix_products.hpp"
 #include "ppo_tracking/training/training_run.hpp"
 
 namespace ppo_tracking {
@@ -9,7 +10,41 @@ namespace ppo_tracking {
 namespace {
 
 constexpr char kMagic[9] = "PPOTRKCK";
-constexpr std::uint32_t kVersion = 1;
+// 2: the product dispatch target; the curve and the random state field by field.
+constexpr std::uint32_t kVersion = 2;
+constexpr std::size_t kMaxTargetName = 64;
+
+void putRandomState(BinaryWriter& out, const Random::State& state) {
+  for (const std::uint64_t word : state) out.put<std::uint64_t>(word);
+}
+
+Random::State getRandomState(BinaryReader& in) {
+  Random::State state;
+  for (std::uint64_t& word : state) word = in.get<std::uint64_t>();
+  return state;
+}
+
+void putCurve(BinaryWriter& out, const std::vector<CurvePoint>& curve) {
+  out.put<std::uint64_t>(curve.size());
+  for (const CurvePoint& point : curve) {
+    out.put<std::int32_t>(point.episode);
+    out.put<double>(point.training_reward);
+    out.put<double>(point.evaluation_reward);
+  }
+}
+
+std::vector<CurvePoint> getCurve(BinaryReader& in, std::size_t max_points) {
+  const auto points = in.get<std::uint64_t>();
+  if (points > max_points)
+    in.fail("curve holds " + std::to_string(points) + " points, more than the episodes done");
+  std::vector<CurvePoint> curve(points);
+  for (CurvePoint& point : curve) {
+    point.episode = in.get<std::int32_t>();
+    point.training_reward = in.get<double>();
+    point.evaluation_reward = in.get<double>();
+  }
+  return curve;
+}
 
 }  // namespace
 
@@ -19,10 +54,11 @@ void TrainingRun::saveCheckpoint(const std::string& path) const {
   out.put<std::int32_t>(layout_.horizon());
   out.put<std::int32_t>(run_);
   out.put<std::int32_t>(episodes_done_);
-  out.put<Random::State>(random_.state());
+  out.putString(productDispatchTarget());
+  putRandomState(out, random_.state());
   agent_.saveState(out);
   buffer_.saveState(out);
-  out.putVector(curve_);
+  putCurve(out, curve_);
   out.put<double>(untrained_evaluation_);
   out.put<double>(best_evaluation_);
   out.put<std::int32_t>(best_episode_);
@@ -32,7 +68,7 @@ void TrainingRun::saveCheckpoint(const std::string& path) const {
   writeFileAtomically(path, out.frame(kMagic, kVersion));
 }
 
-void TrainingRun::loadCheckpoint(const std::string& path) {
+std::string TrainingRun::loadCheckpoint(const std::string& path) {
   BinaryReader in(readFile(path), kMagic, kVersion, "checkpoint " + path);
   const auto kind = in.get<std::int32_t>();
   const auto horizon = in.get<std::int32_t>();
@@ -43,10 +79,11 @@ void TrainingRun::loadCheckpoint(const std::string& path) {
             " run " + std::to_string(run) + ", not " + layout_.name() + " run " +
             std::to_string(run_));
   episodes_done_ = in.get<std::int32_t>();
-  random_ = Random::fromState(in.get<Random::State>());
+  const std::string written_target = in.getString(kMaxTargetName, "dispatch target");
+  random_ = Random::fromState(getRandomState(in));
   agent_.loadState(in);
   buffer_.loadState(in);
-  curve_ = in.getVector<CurvePoint>(static_cast<std::size_t>(episodes_done_), "curve");
+  curve_ = getCurve(in, static_cast<std::size_t>(episodes_done_));
   untrained_evaluation_ = in.get<double>();
   best_evaluation_ = in.get<double>();
   best_episode_ = in.get<std::int32_t>();
@@ -54,6 +91,10 @@ void TrainingRun::loadCheckpoint(const std::string& path) {
   best_.log_std = in.get<float>();
   in.getArray(best_.critic.parameters().data(), best_.critic.parameters().size(), "best critic");
   in.expectEnd();
+  if (written_target == productDispatchTarget()) return {};
+  return "checkpoint " + path + " was written with the network products on '" + written_target +
+         "', this process runs them on '" + productDispatchTarget() +
+         "': the resumed run continues, but not bitwise like an uninterrupted one";
 }
 
 }  // namespace ppo_tracking

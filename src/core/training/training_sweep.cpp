@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <iostream>
 #include <mutex>
 #include <stdexcept>
 #include <thread>
@@ -52,7 +53,10 @@ void trainRun(const TrainingJob& job, const SweepOptions& options,
 
   const auto start = std::chrono::steady_clock::now();
   TrainingRun run(experiment, layout, options.config, job.run);
-  if (std::filesystem::exists(files.checkpoint())) run.loadCheckpoint(files.checkpoint());
+  if (std::filesystem::exists(files.checkpoint())) {
+    const std::string warning = run.loadCheckpoint(files.checkpoint());
+    if (!warning.empty()) std::cerr << "warning: " << warning << "\n";
+  }
   writeFileAtomically(files.config(), describeConfig(readFile(options.config_dir + "/plant.yaml"),
                                                      readFile(options.config_dir + "/experiments/" +
                                                               job.experiment + ".yaml"),

@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "../test_config_dir.hpp"
 #include "ppo_tracking/control/episode_runner.hpp"
@@ -35,6 +37,20 @@ TEST(NonnegativeLeastSquares, MatchesUnconstrainedSolutionWhenFeasible) {
   const Eigen::VectorXd x = solveNonnegativeLeastSquares(a, b);
   EXPECT_NEAR(x(0), 1.0, 1e-12);
   EXPECT_NEAR(x(1), 2.0, 1e-12);
+}
+
+TEST(NonnegativeLeastSquares, ReachingTheIterationCapIsAnError) {
+  Eigen::MatrixXd a(3, 2);
+  a << 1, 0, 0, 1, 1, 1;
+  const Eigen::VectorXd b = Eigen::Vector3d(1, 2, 3);  // both unknowns enter: two outer steps
+  EXPECT_EQ(solveNonnegativeLeastSquares(a, b, 2).size(), 2);
+  try {
+    solveNonnegativeLeastSquares(a, b, 1);
+    FAIL() << "returned at the cap";
+  } catch (const std::runtime_error& error) {
+    EXPECT_NE(std::string(error.what()).find("within 1 outer iterations"), std::string::npos)
+        << error.what();
+  }
 }
 
 TEST(NonnegativeLeastSquares, SatisfiesKarushKuhnTuckerConditions) {

@@ -21,11 +21,32 @@ struct Shape {
   int rows, columns, depth;
 };
 
-// Shapes around the kernel's tile edges (32 rows, 12 columns) and the paper's.
+// The paper's shapes, shapes around the libxsmm threshold (16 rows, 2
+// columns) and around the forward pass's blocks of 32 columns.
 const Shape kShapes[] = {{300, 100, 400}, {400, 200, 300}, {17, 13, 16},  {33, 25, 19},
-                         {48, 1, 40},     {16, 2, 16},     {31, 12, 100}, {5, 7, 3}};
+                         {48, 1, 40},     {16, 2, 16},     {31, 12, 100}, {5, 7, 3},
+                         {64, 32, 48},    {64, 33, 48},    {400, 100, 4}, {15, 40, 8}};
 
 using FloatProducts = MatrixProducts<float>;
+
+// Each test runs on both float back-ends and leaves libxsmm selected.
+class MatrixProductsTest : public testing::TestWithParam<ProductBackend> {
+ protected:
+  void SetUp() override { useProductBackend(GetParam()); }
+  void TearDown() override { useProductBackend(ProductBackend::Libxsmm); }
+};
+
+INSTANTIATE_TEST_SUITE_P(Backends, MatrixProductsTest,
+                         testing::Values(ProductBackend::Libxsmm, ProductBackend::Eigen),
+                         [](const testing::TestParamInfo<ProductBackend>& info) {
+                           return info.param == ProductBackend::Libxsmm ? "libxsmm" : "eigen";
+                         });
+
+TEST_P(MatrixProductsTest, DispatchTargetNamesTheBackend) {
+  const std::string target = productDispatchTarget();
+  EXPECT_FALSE(target.empty());
+  EXPECT_EQ(target == "eigen", GetParam() == ProductBackend::Eigen) << target;
+}
 
 Eigen::MatrixXd activated(Activation activation, const Eigen::MatrixXd& z) {
   switch (activation) {
@@ -41,7 +62,7 @@ Eigen::MatrixXd activated(Activation activation, const Eigen::MatrixXd& z) {
   return z;
 }
 
-TEST(MatrixProductsTest, LayerProductWithBiasAndActivationMatchesDouble) {
+TEST_P(MatrixProductsTest, LayerProductWithBiasAndActivationMatchesDouble) {
   Random random(1);
   for (Activation activation :
        {Activation::Linear, Activation::Tanh, Activation::Relu, Activation::NegativeRelu}) {
@@ -63,7 +84,7 @@ TEST(MatrixProductsTest, LayerProductWithBiasAndActivationMatchesDouble) {
   }
 }
 
-TEST(MatrixProductsTest, MultiplyByTransposedMatchesDouble) {
+TEST_P(MatrixProductsTest, MultiplyByTransposedMatchesDouble) {
   Random random(2);
   for (const Shape& s : kShapes) {
     const Eigen::MatrixXf a = randomMatrix(random, s.rows, s.depth);
@@ -75,7 +96,7 @@ TEST(MatrixProductsTest, MultiplyByTransposedMatchesDouble) {
   }
 }
 
-TEST(MatrixProductsTest, MultiplyTransposedMatchesDouble) {
+TEST_P(MatrixProductsTest, MultiplyTransposedMatchesDouble) {
   Random random(3);
   for (const Shape& s : kShapes) {
     const Eigen::MatrixXf a = randomMatrix(random, s.depth, s.rows);

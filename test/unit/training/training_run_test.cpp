@@ -6,6 +6,7 @@
 #include "../temporary_directory.hpp"
 #include "../test_config_dir.hpp"
 #include "ppo_tracking/io/atomic_file.hpp"
+#include "ppo_tracking/ppo/matrix_products.hpp"
 #include "ppo_tracking/training/run_files.hpp"
 #include "ppo_tracking/training/training_run.hpp"
 #include "ppo_tracking/training/training_sweep.hpp"
@@ -89,7 +90,7 @@ TEST(TrainingRun, ResumedFromCheckpointEndsExactlyLikeAnUninterruptedRun) {
   for (int i = 0; i < 3; ++i) first.trainEpisode();
   first.saveCheckpoint(dir.path("checkpoint.bin"));
   TrainingRun resumed(e, layout(e, "RPPO3"), config, 1);
-  resumed.loadCheckpoint(dir.path("checkpoint.bin"));
+  EXPECT_EQ(resumed.loadCheckpoint(dir.path("checkpoint.bin")), "") << "same dispatch target";
   EXPECT_EQ(resumed.episodesDone(), 3);
   for (int i = 0; i < 3; ++i) resumed.trainEpisode();
   expectSameRun(straight, resumed);
@@ -104,14 +105,31 @@ TEST(TrainingRun, CheckpointOfAnotherLayoutOrDamagedFileIsRejected) {
   run.trainEpisode();
   run.saveCheckpoint(dir.path("c.bin"));
   TrainingRun other(e, layout(e, "GPPO1"), config, 0);
-  EXPECT_THROW(other.loadCheckpoint(dir.path("c.bin")), std::runtime_error);
+  EXPECT_THROW((void)other.loadCheckpoint(dir.path("c.bin")), std::runtime_error);
   std::string bytes = readFile(dir.path("c.bin"));
   writeFileAtomically(dir.path("short.bin"), bytes.substr(0, bytes.size() / 2));
   TrainingRun same(e, layout(e, "RPPO1"), config, 0);
-  EXPECT_THROW(same.loadCheckpoint(dir.path("short.bin")), std::runtime_error);
+  EXPECT_THROW((void)same.loadCheckpoint(dir.path("short.bin")), std::runtime_error);
   bytes[bytes.size() / 2] ^= 0x40;
   writeFileAtomically(dir.path("flipped.bin"), bytes);
-  EXPECT_THROW(same.loadCheckpoint(dir.path("flipped.bin")), std::runtime_error);
+  EXPECT_THROW((void)same.loadCheckpoint(dir.path("flipped.bin")), std::runtime_error);
+}
+
+TEST(TrainingRun, CheckpointOfAnotherDispatchTargetLoadsWithAWarning) {
+  const Experiment e = smooth();
+  const PpoConfig config = tinyConfig();
+  TemporaryDirectory dir;
+  TrainingRun run(e, layout(e, "RPPO1"), config, 0);
+  run.trainEpisode();
+  const std::string written_on = productDispatchTarget();
+  run.saveCheckpoint(dir.path("c.bin"));
+  useProductBackend(ProductBackend::Eigen);
+  TrainingRun resumed(e, layout(e, "RPPO1"), config, 0);
+  const std::string warning = resumed.loadCheckpoint(dir.path("c.bin"));
+  useProductBackend(ProductBackend::Libxsmm);
+  EXPECT_NE(warning.find("'" + written_on + "'"), std::string::npos) << warning;
+  EXPECT_NE(warning.find("'eigen'"), std::string::npos) << warning;
+  EXPECT_EQ(resumed.episodesDone(), 1);
 }
 
 TEST(TrainRun, KilledRunResumesToTheSameResultFiles) {
