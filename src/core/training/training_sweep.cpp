@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <iostream>
 #include <mutex>
 #include <stdexcept>
 #include <thread>
@@ -77,7 +78,10 @@ void trainRun(const TrainingJob& job, const SweepOptions& options,
 
   const auto start = std::chrono::steady_clock::now();
   TrainingRun run(experiment, layout, options.config, job.run);
-  if (std::filesystem::exists(files.checkpoint())) run.loadCheckpoint(files.checkpoint());
+  if (std::filesystem::exists(files.checkpoint())) {
+    const std::string warning = run.loadCheckpoint(files.checkpoint());
+    if (!warning.empty()) std::cerr << "warning: " << warning << "\n";
+  }
   writeFileAtomically(files.config(),
                       describeConfig(readFile(options.config_dir + "/plant.yaml"),
                                      readFile(experiment.config().source_path), options.config));
