@@ -19,6 +19,10 @@
   <depend>roslib</depend>
   <depend>std_msgs</depend>
   <depend>rosgraph_msgs</depend>
+  <depend>nodelet</depend>
+  <depend>diagnostic_updater</depend>
+  <depend>diagnostic_msgs</depend>
+  <depend>dynamic_reconfigure</depend>
   <depend>eigen</depend>
   <depend>libceres-dev</depend>
   <depend>yaml-cpp</depend>
@@ -26,6 +30,8 @@
   <build_depend>libcli11-dev</build_depend>
 
   <exec_depend>roslaunch</exec_depend>
+  <exec_depend>diagnostic_aggregator</exec_depend>
+  <exec_depend>rosdiagnostic</exec_depend>
   <exec_depend>rosbag</exec_depend>
   <exec_depend>python3</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
@@ -36,4 +42,10 @@
   <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>
   <test_depend>gtest</test_depend>
+  <test_depend>rospy</test_depend>
+
+  <export>
+    <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
+    <nodelet plugin="${prefix}/bench/nodelet_plugins.xml"/>
+  </export>
 </package>

@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -121,8 +122,8 @@ class BenchDriver {
  public:
   static constexpr std::uint32_t kFirstEpisode = 2;  // of the measured episodes
 
-  BenchDriver(ros::NodeHandle& handle, int default_episodes)
-      : parameters_(ros::NodeHandle("~")),
+  BenchDriver(ros::NodeHandle& handle, ros::NodeHandle& private_handle, int default_episodes)
+      : parameters_(private_handle),
         experiment_(nodes::loadExperimentParameter(parameters_)),
         argument_(parameters_.text("argument")),
         episodes_(parameters_.integer("episodes", 1, 1000000, default_episodes)),
@@ -151,6 +152,7 @@ class BenchDriver {
   const std::string& argument() const { return argument_; }
   int episodes() const { return episodes_; }
   StepClock& clock() { return clock_; }
+  void stop() { client_.stop(); }
 
  private:
   nodes::ParameterReader parameters_;
@@ -161,22 +163,71 @@ class BenchDriver {
   StepClock clock_;
 };
 
-// The main of a bench node: `run` gets the driver once the policy is
-// loaded; errors go to stderr and the exit code.
-template <typename Run>
-int runBench(int argc, char** argv, const char* name, int default_episodes, Run&& run) {
-  ros::init(argc, argv, name);
+// A bench as a node's job: `Bench` names itself (kName), its default
+// episodes (kEpisodes) and what it measures (measure, given the driver once
+// the policy is loaded). run() prints the figures; errors go to stderr and
+// the exit code. The executable runs it in main, the nodelet (in the graph's
+// manager, to measure the graph in one process) in its own thread.
+template <typename Bench>
+class BenchJob {
+ public:
+  BenchJob(ros::NodeHandle& handle, ros::NodeHandle& private_handle)
+      : handle_(handle), private_handle_(private_handle) {}
+
+  int run() {
+    try {
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        if (stopped_) return 1;
+        driver_.emplace(handle_, private_handle_, Bench::kEpisodes);
+      }
+      Bench::measure(*driver_);
+      std::fflush(stdout);  // a nodelet's figures go to the manager's piped stdout
+      return 0;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "%s: %s\n", Bench::kName, e.what());
+      return 1;
+    }
+  }
+
+  void stop() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stopped_ = true;
+    if (driver_) driver_->stop();
+  }
+
+ private:
+  ros::NodeHandle handle_;
+  ros::NodeHandle private_handle_;
+  std::mutex mutex_;  // guards driver_ and stopped_ between run() and stop()
+  std::optional<BenchDriver> driver_;
+  bool stopped_ = false;
+};
+
+template <typename Bench>
+int runBench(int argc, char** argv) {
+  ros::init(argc, argv, Bench::kName);
   ros::NodeHandle handle;
+  ros::NodeHandle private_handle("~");
   ros::AsyncSpinner spinner(1);  // the StepClock's callbacks
   spinner.start();
-  try {
-    BenchDriver driver(handle, default_episodes);
-    run(driver);
-    return 0;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "%s: %s\n", name, e.what());
-    return 1;
-  }
+  return BenchJob<Bench>(handle, private_handle).run();
 }
 
 }  // namespace ppo_tracking::bench
+
+// The bench's main in its executable; in the bench nodelet library
+// (PPO_TRACKING_BENCH_NODELET) its nodelet ppo_tracking/<kName> instead.
+#ifdef PPO_TRACKING_BENCH_NODELET
+#include <pluginlib/class_list_macros.hpp>
+
+#include "ppo_tracking/nodes/nodelets.hpp"
+#define PPO_TRACKING_BENCH(Bench)                                  \
+  namespace ppo_tracking::bench {                                  \
+  using Bench##Nodelet = nodes::RunningNodelet<BenchJob<::Bench>>; \
+  }                                                                \
+  PLUGINLIB_EXPORT_CLASS(ppo_tracking::bench::Bench##Nodelet, nodelet::Nodelet)
+#else
+#define PPO_TRACKING_BENCH(Bench) \
+  int main(int argc, char** argv) { return ppo_tracking::bench::runBench<Bench>(argc, argv); }
+#endif

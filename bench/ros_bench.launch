@@ -2,7 +2,10 @@
      full-size untrained RPPO-N policy the bench node loads) and the bench
      node as the episode driver; the launch ends with the bench.
        roslaunch ppo_tracking ros_bench.launch bench:=lockstep
-       roslaunch ppo_tracking ros_bench.launch bench:=realtime -->
+       roslaunch ppo_tracking ros_bench.launch bench:=lockstep nodelets:=false
+       roslaunch ppo_tracking ros_bench.launch bench:=realtime
+     nodelets:=true loads plant, reference, policy and the bench into one
+     nodelet manager (the bench as the nodelet ppo_tracking/ros_<bench>). -->
 <launch>
   <arg name="bench" doc="lockstep (round trips, inference latency) | realtime (100 Hz for 60 s)"/>
   <arg name="experiment" default="smooth"/>
@@ -11,23 +14,35 @@
   <arg name="realtime" value="$(eval arg('bench') == 'realtime')"/>
   <arg name="sim_time" default="$(eval not arg('realtime'))"
        doc="/use_sim_time: true as in lock-step evaluation, false as in training"/>
+  <arg name="nodelets" default="$(eval not arg('realtime'))"
+       doc="one nodelet manager for the graph and the bench (as experiment.launch)"/>
+  <arg name="manager" value="$(eval 'ppo_tracking_manager' if arg('nodelets') else '')"/>
 
   <param name="use_sim_time" value="$(arg sim_time)"/>
+  <include if="$(arg nodelets)" file="$(find ppo_tracking)/launch/manager.launch">
+    <arg name="manager" value="$(arg manager)"/>
+  </include>
   <include file="$(find ppo_tracking)/launch/plant.launch">
+    <arg name="manager" value="$(arg manager)"/>
     <arg name="experiment" value="$(arg experiment)"/>
     <arg name="realtime" value="$(arg realtime)"/>
-    <arg name="expected_subscribers" value="3"/>
+    <!-- reference, policy, bench; in one manager one connection -->
+    <arg name="expected_subscribers" value="$(eval 1 if arg('nodelets') else 3)"/>
   </include>
   <include file="$(find ppo_tracking)/launch/reference.launch">
+    <arg name="manager" value="$(arg manager)"/>
     <arg name="experiment" value="$(arg experiment)"/>
     <arg name="horizon" value="$(arg horizon)"/>
   </include>
   <include file="$(find ppo_tracking)/launch/policy.launch">
+    <arg name="manager" value="$(arg manager)"/>
     <arg name="argument" value="RPPO$(arg horizon)"/>
-    <arg name="torque_subscribers" value="2"/>
+    <arg name="torque_subscribers" value="$(eval 1 if arg('nodelets') else 2)"/>
   </include>
-  <node name="ros_$(arg bench)" pkg="ppo_tracking" type="ros_$(arg bench)" output="screen"
-        required="true">
+  <node name="ros_$(arg bench)" pkg="$(eval 'nodelet' if arg('nodelets') else 'ppo_tracking')"
+        type="$(eval 'nodelet' if arg('nodelets') else 'ros_' + arg('bench'))"
+        args="$(eval 'load ppo_tracking/ros_' + arg('bench') + ' ' + arg('manager') if arg('nodelets') else '')"
+        output="screen" required="true">
     <param name="experiment" value="$(arg experiment)"/>
     <param name="argument" value="RPPO$(arg horizon)"/>
     <param name="episodes" value="$(arg episodes)"/>

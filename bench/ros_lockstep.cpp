@@ -1,15 +1,19 @@
 // Lock-step round trips through the graph (plant -> reference -> policy ->
-// plant over TCP with TCP_NODELAY) with a full-size untrained PPO policy,
-// and the policy node's inference latency. Start with
-//   roslaunch ppo_tracking ros_bench.launch bench:=lockstep
+// plant: shared pointers in one nodelet manager, or TCP with TCP_NODELAY
+// between processes) with a full-size untrained PPO policy, and the policy
+// node's inference latency. Start with
+//   roslaunch ppo_tracking ros_bench.launch bench:=lockstep [nodelets:=false]
 #include <chrono>
 
 #include "ros_bench.hpp"
 
 using namespace ppo_tracking;
 
-int main(int argc, char** argv) {
-  return bench::runBench(argc, argv, "ros_lockstep", 200, [](bench::BenchDriver& driver) {
+struct LockstepBench {
+  static constexpr const char* kName = "ros_lockstep";
+  static constexpr int kEpisodes = 200;
+
+  static void measure(bench::BenchDriver& driver) {
     const auto start = std::chrono::steady_clock::now();
     const long steps = driver.playEpisodes();
     const double seconds =
@@ -34,5 +38,7 @@ int main(int argc, char** argv) {
         seconds, steps / seconds, 1e6 * seconds / steps, steps / loop_seconds,
         1e6 * loop_seconds / steps);
     bench::printLatency(driver.argument(), bench::policyLatency(false));
-  });
-}
+  }
+};
+
+PPO_TRACKING_BENCH(LockstepBench)

@@ -28,8 +28,11 @@ void printMicroseconds(const char* what, const std::vector<double>& seconds) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  return bench::runBench(argc, argv, "ros_realtime", 60, [](bench::BenchDriver& driver) {
+struct RealtimeBench {
+  static constexpr const char* kName = "ros_realtime";
+  static constexpr int kEpisodes = 60;
+
+  static void measure(bench::BenchDriver& driver) {
     const double period = driver.experiment().plant().drive_train.time_step;
     const std::uint64_t missed_before = missedDeadlines();
     const long steps = driver.playEpisodes();
@@ -56,5 +59,7 @@ int main(int argc, char** argv) {
     printMicroseconds("plant tick jitter |dt - period|", tick_jitter);
     printMicroseconds("reaction time (ShaftSpeeds stamp to ClutchTorque)", reaction);
     bench::printLatency(driver.argument(), bench::policyLatency(false));
-  });
-}
+  }
+};
+
+PPO_TRACKING_BENCH(RealtimeBench)

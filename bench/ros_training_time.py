@@ -1,14 +1,17 @@
 #!/usr/bin/python3
-"""Wall time of a short training run through the ROS graph against the
-headless runner, on the same run (same files, bitwise): prints both and the
-ratio. Needs a sourced catkin workspace (roslaunch, rosrun ppo_tracking).
+"""Wall time of a short training run through the ROS graph, with every node a
+nodelet of one manager and with a process per node, against the headless
+runner, on the same run (same files, bitwise): prints each and the ratios,
+the minimum and median over --repeat runs. Needs a sourced catkin workspace
+(roslaunch, rosrun ppo_tracking).
 
-    bench/ros_training_time.py --episodes 50 --argument RPPO1 --experiment smooth
+    bench/ros_training_time.py --episodes 50 --argument RPPO1 --experiment smooth --repeat 3
 """
 import argparse
 import json
 import os
 import re
+import statistics
 import subprocess
 import tempfile
 import time
@@ -35,38 +38,66 @@ def run_seconds(results, experiment, argument):
         return json.load(summary)["seconds"]
 
 
+def graph_run(options, kind, horizon, nodelets):
+    """One training run through the graph: its run time, the roslaunch time
+    and the trainer's two phases (training with evaluations, test)."""
+    with tempfile.TemporaryDirectory() as results:
+        wall, log = timed(["roslaunch", "ppo_tracking", "experiment.launch",
+                           "experiment:=" + options.experiment, "controller:=" + kind,
+                           "horizon:=" + horizon, "mode:=train",
+                           "nodelets:=" + ("true" if nodelets else "false"),
+                           "episodes:=%d" % options.episodes, "results_root:=" + results])
+        run = run_seconds(results, options.experiment, options.argument)
+    started = logged_at(log, "through the graph")
+    trained = logged_at(log, "episode %d/%d" % (options.episodes, options.episodes))
+    tested = logged_at(log, "best actor")
+    return {"run": run, "process": wall, "train": trained - started, "test": tested - trained}
+
+
+def headless_run(options):
+    with tempfile.TemporaryDirectory() as results:
+        wall, _ = timed(["rosrun", "ppo_tracking", "train", "--experiment", options.experiment,
+                         "--arguments", options.argument, "--runs", "1",
+                         "--episodes", str(options.episodes), "--results", results])
+        return {"run": run_seconds(results, options.experiment, options.argument),
+                "process": wall}
+
+
+def spread(runs, key):
+    values = [r[key] for r in runs]
+    return "%.2f s (median %.2f s)" % (min(values), statistics.median(values))
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--episodes", type=int, default=50)
     parser.add_argument("--argument", default="RPPO1", help="CPPO, GPPO<N>, RPPO<N>")
     parser.add_argument("--experiment", default="smooth")
+    parser.add_argument("--repeat", type=int, default=1, help="runs of each; min and median")
     options = parser.parse_args()
     kind, horizon = options.argument[:4].lower(), options.argument[4:] or "0"
 
-    with tempfile.TemporaryDirectory() as graph, tempfile.TemporaryDirectory() as headless:
-        graph_wall, graph_log = timed(["roslaunch", "ppo_tracking", "experiment.launch",
-                            "experiment:=" + options.experiment, "controller:=" + kind,
-                            "horizon:=" + horizon, "mode:=train",
-                            "episodes:=%d" % options.episodes, "results_root:=" + graph])
-        headless_wall, _ = timed(["rosrun", "ppo_tracking", "train",
-                               "--experiment", options.experiment,
-                               "--arguments", options.argument, "--runs", "1",
-                               "--episodes", str(options.episodes), "--results", headless])
-        graph_run = run_seconds(graph, options.experiment, options.argument)
-        headless_run = run_seconds(headless, options.experiment, options.argument)
-    started = logged_at(graph_log, "through the graph")
-    trained = logged_at(graph_log, "episode %d/%d" % (options.episodes, options.episodes))
-    tested = logged_at(graph_log, "best actor")
+    headless, nodelets, processes = [], [], []
+    for _ in range(options.repeat):  # interleaved, so load drifts hit all three alike
+        headless.append(headless_run(options))
+        nodelets.append(graph_run(options, kind, horizon, True))
+        processes.append(graph_run(options, kind, horizon, False))
 
-    print("%s on %s, %d episodes, then the test on the test references:"
-          % (options.argument, options.experiment, options.episodes))
-    print("  headless train:       run %.2f s (process %.2f s)" % (headless_run, headless_wall))
-    print("  through the graph:    run %.2f s (roslaunch %.2f s, with master and node start)"
-          % (graph_run, graph_wall))
-    print("  graph phases:         %.2f s training and evaluation episodes, %.2f s test episodes"
-          % (trained - started, tested - trained))
-    print("  graph / headless:     %.3f (run), %.3f (process)"
-          % (graph_run / headless_run, graph_wall / headless_wall))
+    print("%s on %s, %d episodes, then the test on the test references; min (median) of %d:"
+          % (options.argument, options.experiment, options.episodes, options.repeat))
+    print("  headless train:         run %s, process %s"
+          % (spread(headless, "run"), spread(headless, "process")))
+    best_headless = min(r["run"] for r in headless)
+    median_headless = statistics.median(r["run"] for r in headless)
+    for name, runs in (("nodelets (one process)", nodelets), ("a process per node", processes)):
+        print("  graph, %s:" % name)
+        print("    run %s, roslaunch %s with master and node start"
+              % (spread(runs, "run"), spread(runs, "process")))
+        print("    phases: %s training with its evaluations, %s test episodes"
+              % (spread(runs, "train"), spread(runs, "test")))
+        print("    graph / headless: %.3f (min / min), %.3f (median / median)"
+              % (min(r["run"] for r in runs) / best_headless,
+                 statistics.median(r["run"] for r in runs) / median_headless))
 
 
 if __name__ == "__main__":

@@ -1,6 +1,7 @@
 # What `catkin_make install` delivers: every program users run, the core
-# library and its headers for downstream packages, and the package's data.
-install(TARGETS ppo_tracking_core
+# library and its headers for downstream packages, the ROS layer's library
+# and its nodelet plugins, and the package's data.
+install(TARGETS ppo_tracking_core ppo_tracking_nodes ppo_tracking_nodelets ppo_tracking_bench_nodelets
         ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
         LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
@@ -10,6 +11,8 @@ install(TARGETS ${PPO_TRACKING_TOOLS} ${PPO_TRACKING_BENCHES} ${PPO_TRACKING_NOD
 catkin_install_python(PROGRAMS bench/ros_training_time.py scripts/record_bag
                       DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY launch config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
-install(FILES bench/ros_bench.launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/bench)
+install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(FILES bench/ros_bench.launch bench/nodelet_plugins.xml
+        DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/bench)
 # The best actors of docs/results, so an install can evaluate them.
 install(DIRECTORY docs/results/policies DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

@@ -1,12 +1,24 @@
-# The ROS layer: the node classes (src/nodes/*.cpp but the mains) in one
-# library, and one executable per src/nodes/<name>_node.cpp, called <name>.
+# The ROS layer: the node classes (src/nodes/*.cpp but the mains and the
+# nodelet plugins) in one shared library; one executable per
+# src/nodes/<name>_node.cpp, called <name>; and the nodelet plugin library of
+# nodelet_plugins.xml (src/nodes/nodelet_plugins.cpp), the same classes as
+# nodelets.
 file(GLOB PPO_TRACKING_NODE_MAINS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/nodes/*_node.cpp)
 file(GLOB PPO_TRACKING_ROS_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/nodes/*.cpp)
-list(REMOVE_ITEM PPO_TRACKING_ROS_SOURCES ${PPO_TRACKING_NODE_MAINS})
-add_library(ppo_tracking_nodes STATIC ${PPO_TRACKING_ROS_SOURCES})
+set(PPO_TRACKING_NODELET_SOURCE ${PROJECT_SOURCE_DIR}/src/nodes/nodelet_plugins.cpp)
+list(REMOVE_ITEM PPO_TRACKING_ROS_SOURCES ${PPO_TRACKING_NODE_MAINS} ${PPO_TRACKING_NODELET_SOURCE})
+add_library(ppo_tracking_nodes SHARED ${PPO_TRACKING_ROS_SOURCES})
 target_link_libraries(ppo_tracking_nodes PUBLIC ppo_tracking_core ${catkin_LIBRARIES})
-add_dependencies(ppo_tracking_nodes ${PROJECT_NAME}_generate_messages_cpp ${catkin_EXPORTED_TARGETS})
+add_dependencies(ppo_tracking_nodes ${PROJECT_NAME}_generate_messages_cpp ${PROJECT_NAME}_gencfg
+                 ${catkin_EXPORTED_TARGETS})
 ppo_tracking_target_options(ppo_tracking_nodes)
+
+add_library(ppo_tracking_nodelets SHARED ${PPO_TRACKING_NODELET_SOURCE})
+# Debian's libnodeletlib is built with the ROS 2 pluginlib and class_loader
+# (CMake packages, not catkin ones).
+find_package(pluginlib REQUIRED)
+target_link_libraries(ppo_tracking_nodelets PRIVATE ppo_tracking_nodes pluginlib::pluginlib)
+ppo_tracking_target_options(ppo_tracking_nodelets)
 
 set(PPO_TRACKING_NODES "")
 foreach(main ${PPO_TRACKING_NODE_MAINS})
@@ -31,6 +43,12 @@ foreach(source ${PPO_TRACKING_ROS_BENCH_SOURCES})
   ppo_tracking_target_options(bench_${bench})
   list(APPEND PPO_TRACKING_ROS_BENCHES bench_${bench})
 endforeach()
+# The same benches as nodelets (bench/nodelet_plugins.xml), to measure the
+# graph in one manager.
+add_library(ppo_tracking_bench_nodelets SHARED ${PPO_TRACKING_ROS_BENCH_SOURCES})
+target_compile_definitions(ppo_tracking_bench_nodelets PRIVATE PPO_TRACKING_BENCH_NODELET)
+target_link_libraries(ppo_tracking_bench_nodelets PRIVATE ppo_tracking_nodes pluginlib::pluginlib)
+ppo_tracking_target_options(ppo_tracking_bench_nodelets)
 
 # The tools find the package's config at run time in share/ppo_tracking/config
 # beside lib/ppo_tracking/ (src/core/io/config_directory.cpp); in devel space

@@ -23,6 +23,10 @@ foreach(controller pi oracle cppo gppo rppo)
   roslaunch_add_file_check(launch/experiment.launch controller:=${controller} record:=true
                            DEPENDENCIES ${PPO_TRACKING_NODES})
 endforeach()
+foreach(controller pi rppo)
+  roslaunch_add_file_check(launch/experiment.launch controller:=${controller} nodelets:=false
+                           DEPENDENCIES ${PPO_TRACKING_NODES})
+endforeach()
 foreach(controller cppo gppo rppo)
   roslaunch_add_file_check(launch/experiment.launch controller:=${controller} mode:=train
                            DEPENDENCIES ${PPO_TRACKING_NODES})
@@ -34,7 +38,7 @@ find_package(rostest REQUIRED)
 function(ppo_tracking_rostest test_node first_test)
   add_rostest_gtest(${test_node} test/ros/${first_test}.test test/ros/${test_node}.cpp)
   target_link_libraries(${test_node} ppo_tracking_nodes)
-  add_dependencies(${test_node} ${PPO_TRACKING_NODES})
+  add_dependencies(${test_node} ${PPO_TRACKING_NODES} ppo_tracking_nodelets)
   ppo_tracking_target_options(${test_node})
   foreach(test ${ARGN})
     add_rostest(test/ros/${test}.test DEPENDENCIES ${test_node})
@@ -46,6 +50,11 @@ ppo_tracking_rostest(plant_rejection_test plant_rejection)
 ppo_tracking_rostest(controller_rejection_test controller_rejection)
 ppo_tracking_rostest(policy_rejection_test policy_rejection)
 ppo_tracking_rostest(trainer_equality_test trainer_equality)
+# The same numbers with every node of the graph a nodelet of one manager.
+foreach(test graph_equality_pi graph_equality_oracle graph_equality_policy)
+  add_rostest(test/ros/${test}.test ARGS nodelets:=true DEPENDENCIES graph_equality_test)
+endforeach()
+add_rostest(test/ros/trainer_equality.test ARGS nodelets:=true DEPENDENCIES trainer_equality_test)
 
 # `catkin_make install` into a temporary prefix, then the installed tool, the
 # lock-step graph (with a bag recorded into a new folder) and a downstream

@@ -1,12 +1,16 @@
 <!-- The PI controller node with the gains fit_pi_gains wrote. -->
 <launch>
+  <arg name="manager" default="" doc="nodelet manager to load the node into (launch/manager.launch); empty: its own process"/>
+  <arg name="package" value="$(eval 'nodelet' if arg('manager') else 'ppo_tracking')"/>
+  <arg name="type" value="$(eval 'nodelet' if arg('manager') else 'pi_controller')"/>
+  <arg name="load" value="$(eval 'load ppo_tracking/pi_controller ' + arg('manager') if arg('manager') else '')"/>
   <arg name="experiment" doc="smooth | discontinuities | offsets (config/experiments/)"/>
   <arg name="gains_file" doc="gains YAML of fit_pi_gains"/>
   <arg name="fit_if_missing" default="false"
        doc="fit the gains (as fit_pi_gains does, a few seconds) when gains_file does not exist"/>
   <arg name="torque_subscribers" default="1" doc="clutch_torque subscribers the first torque waits for"/>
 
-  <node name="pi_controller" pkg="ppo_tracking" type="pi_controller" output="screen"
+  <node name="pi_controller" pkg="$(arg package)" type="$(arg type)" args="$(arg load)" output="screen"
         required="true">
     <rosparam file="$(find ppo_tracking)/config/ros/controller_node.yaml" command="load"/>
     <param name="experiment" value="$(arg experiment)"/>

@@ -2,7 +2,9 @@
        roslaunch ppo_tracking experiment.launch controller:=pi
        roslaunch ppo_tracking experiment.launch controller:=rppo horizon:=1 mode:=train episodes:=20
        roslaunch ppo_tracking experiment.launch controller:=rppo horizon:=1 weights:=<file>
-     plant + reference + controller_<controller>.launch + mode_<mode>.launch;
+       roslaunch ppo_tracking experiment.launch controller:=pi nodelets:=false
+     plant + reference + controller_<controller>.launch + mode_<mode>.launch,
+     as nodelets of one manager (manager.launch) or as one process each;
      a new controller plugs in as launch/controller_<name>.launch, a new mode
      as launch/mode_<name>.launch. -->
 <launch>
@@ -12,6 +14,9 @@
        doc="N future reference values of the oracle, GPPO-N and RPPO-N (PI and CPPO see none)"/>
   <arg name="mode" default="evaluate" doc="evaluate | train (cppo, gppo, rppo)"/>
   <arg name="realtime" default="false" doc="plant on a 100 Hz wall timer instead of lock-step"/>
+  <arg name="nodelets" default="$(eval not arg('realtime'))"
+       doc="every node a nodelet in one manager (one process, messages as shared pointers); false: a process per node. Default: true in lock-step"/>
+  <arg name="manager" value="$(eval 'ppo_tracking_manager' if arg('nodelets') else '')"/>
   <arg name="reference_set" default="test" doc="training | evaluation | test"/>
   <arg name="first_reference" default="0" doc="index of the first reference (its seed is the set's)"/>
   <arg name="episodes" default=""
@@ -19,6 +24,8 @@
   <arg name="run" default="0" doc="training run r (mode train; its best actor is the default weights)"/>
   <arg name="ppo_config" default="$(find ppo_tracking)/config/ppo.yaml" doc="PPO hyper-parameters and protocol"/>
   <arg name="record" default="false" doc="rosbag record -a to bag"/>
+  <arg name="diagnostics" default="false"
+       doc="aggregate /diagnostics for rosdiagnostic (diagnostics.launch)"/>
   <arg name="results_root" default="$(eval optenv('ROS_HOME', env('HOME') + '/.ros') + '/ppo_tracking')"
        doc="results folder (created when missing); default $ROS_HOME/ppo_tracking, ROS_HOME defaulting to ~/.ros"/>
   <arg name="results" default="$(arg results_root)/$(arg experiment)"/>
@@ -38,11 +45,14 @@
 
   <!-- Controllers without preview see r_k only. -->
   <arg name="reference_horizon" value="$(eval 0 if arg('controller') in ['pi', 'cppo'] else arg('horizon'))"/>
-  <!-- Peers each lock-step publisher waits for: the reference node, the
-       controller and the driver on shaft_speeds, the plant and the driver on
-       clutch_torque, and the recorder on both. -->
-  <arg name="speed_subscribers" value="$(eval 4 if arg('record') else 3)"/>
-  <arg name="torque_subscribers" value="$(eval 3 if arg('record') else 2)"/>
+  <!-- Connections each lock-step publisher waits for: the reference node,
+       the controller and the driver on shaft_speeds, the plant and the
+       driver on clutch_torque, and the recorder on both. The nodelets of one
+       manager share one in-process connection per topic. -->
+  <arg name="speed_subscribers"
+       value="$(eval (1 if arg('nodelets') else 3) + (1 if arg('record') else 0))"/>
+  <arg name="torque_subscribers"
+       value="$(eval (1 if arg('nodelets') else 2) + (1 if arg('record') else 0))"/>
   <!-- The trainer (and the recorder) on the PPO policy's transitions. -->
   <arg name="transition_subscribers"
        value="$(eval (1 if arg('mode') == 'train' else 0) + (1 if arg('record') else 0))"/>
@@ -54,17 +64,23 @@
   <arg name="sim_time" default="$(eval not arg('realtime') and arg('mode') != 'train')"/>
   <param name="use_sim_time" value="$(arg sim_time)"/>
 
+  <include if="$(arg nodelets)" file="$(find ppo_tracking)/launch/manager.launch">
+    <arg name="manager" value="$(arg manager)"/>
+  </include>
   <include file="$(find ppo_tracking)/launch/plant.launch">
+    <arg name="manager" value="$(arg manager)"/>
     <arg name="experiment" value="$(arg experiment)"/>
     <arg name="realtime" value="$(arg realtime)"/>
     <arg name="expected_subscribers" value="$(arg speed_subscribers)"/>
   </include>
   <include file="$(find ppo_tracking)/launch/reference.launch">
+    <arg name="manager" value="$(arg manager)"/>
     <arg name="experiment" value="$(arg experiment)"/>
     <arg name="horizon" value="$(arg reference_horizon)"/>
   </include>
   <include file="$(find ppo_tracking)/launch/controller_$(arg controller).launch" pass_all_args="true"/>
   <include file="$(find ppo_tracking)/launch/mode_$(arg mode).launch" pass_all_args="true"/>
+  <include if="$(arg diagnostics)" file="$(find ppo_tracking)/launch/diagnostics.launch"/>
   <include if="$(arg record)" file="$(find ppo_tracking)/launch/record.launch">
     <arg name="bag" value="$(arg bag)"/>
   </include>

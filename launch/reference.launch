@@ -1,9 +1,13 @@
 <!-- The reference node: r_k .. r_k+N for every plant step. -->
 <launch>
+  <arg name="manager" default="" doc="nodelet manager to load the node into (launch/manager.launch); empty: its own process"/>
+  <arg name="package" value="$(eval 'nodelet' if arg('manager') else 'ppo_tracking')"/>
+  <arg name="type" value="$(eval 'nodelet' if arg('manager') else 'reference')"/>
+  <arg name="load" value="$(eval 'load ppo_tracking/reference ' + arg('manager') if arg('manager') else '')"/>
   <arg name="experiment" doc="smooth | discontinuities | offsets (config/experiments/)"/>
   <arg name="horizon" doc="N: the controller sees r_k .. r_k+N (0 for PI)"/>
 
-  <node name="reference" pkg="ppo_tracking" type="reference" output="screen" required="true">
+  <node name="reference" pkg="$(arg package)" type="$(arg type)" args="$(arg load)" output="screen" required="true">
     <rosparam file="$(find ppo_tracking)/config/ros/reference_node.yaml" command="load"/>
     <param name="experiment" value="$(arg experiment)"/>
     <param name="horizon" value="$(arg horizon)"/>

@@ -8,6 +8,10 @@ packages=(
   catkin ros-core-dev python3-rostest python3-rosbag python3-rostopic python3-roslaunch rosout
   ros-std-msgs libstd-msgs-dev ros-rosgraph-msgs libros-rosgraph-msgs-dev libnodeletlib-dev
   libroslib-dev librostest-dev librosbag-dev rosbash
+  libnodeletlib-tools python3-nodelet libnodelet-dev libdiagnostic-updater-dev ros-diagnostic-msgs
+  libdiagnostic-aggregator-tools libdiagnostic-aggregator-dev rosdiagnostic
+  libdynamic-reconfigure-config-init-mutex-dev
+  python3-dynamic-reconfigure
   libeigen3-dev libceres-dev libgtest-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libxsmm-dev
   catkin-lint clang libclang-rt-14-dev
   python3-matplotlib python3-numpy python3-yaml python3-torch

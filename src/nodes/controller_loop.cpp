@@ -2,6 +2,7 @@
 
 #include <ros/console.h>
 #include <ros/transport_hints.h>
+#include <boost/make_shared.hpp>
 
 #include <chrono>
 
@@ -45,6 +46,12 @@ ControllerLoop::ControllerLoop(ros::NodeHandle& handle, ros::NodeHandle& private
         pairing_.addHorizon(*reference, ros::WallTime::now());
       },
       ros::VoidConstPtr(), lock_step);
+  statistics_.diagnostics().add(
+      "step latency", [this](diagnostic_updater::DiagnosticStatusWrapper& status) {
+        const std::uint64_t total = latency_.total();
+        reportLatency(latency_.summary(total - latency_reported_), kLatencyWarnP99, status);
+        latency_reported_ = total;
+      });
   expiry_ = handle.createWallTimer(input_timeout_ * 0.25, [this](const ros::WallTimerEvent&) {
     pairing_.dropExpired(ros::WallTime::now());
   });
@@ -85,7 +92,7 @@ void ControllerLoop::act(const ShaftSpeeds& speeds, const ReferenceHorizon& refe
   if (!waitForSubscribers(torque_, expected_subscribers_, peer_timeout_))
     ROS_WARN("publishing ClutchTorque although %s",
              describeSubscribers(torque_, expected_subscribers_).c_str());
-  torque_.publish(torque);
+  torque_.publish(boost::make_shared<ClutchTorque>(std::move(torque)));
   statistics_.stepped();
   if (hooks_.acted) hooks_.acted(speeds, reference);
 }

@@ -49,9 +49,16 @@ void EpisodeClient::reset(ros::ServiceClient& service, const EpisodeSpec& spec) 
                        ": " + reset.response.message);
 }
 
+void EpisodeClient::stop() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  stopped_ = true;
+  episode_ended_.notify_one();
+}
+
 PlayedEpisode EpisodeClient::play(const EpisodeSpec& spec) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
+    if (stopped_) throw EpisodeError("stopped before episode " + std::to_string(spec.episode));
     episode_ = spec.episode;
     rewards_.clear();
     received_.clear();
@@ -64,12 +71,13 @@ PlayedEpisode EpisodeClient::play(const EpisodeSpec& spec) {
 
   std::unique_lock<std::mutex> lock(mutex_);
   const auto timeout = std::chrono::duration<double>(episode_timeout_.toSec());
-  if (!episode_ended_.wait_for(lock, timeout, [this] { return complete(); }))
+  if (!episode_ended_.wait_for(lock, timeout, [this] { return stopped_ || complete(); }))
     throw EpisodeError("episode " + std::to_string(spec.episode) + " did not end within " +
                        std::to_string(episode_timeout_.toSec()) + " s (" +
                        std::to_string(std::count(received_.begin(), received_.end(), true)) +
                        " steps, " + std::to_string(transitions_.size()) + " transitions received" +
                        (controller_.empty() ? ", no ClutchTorque)" : ")"));
+  if (stopped_) throw EpisodeError("stopped in episode " + std::to_string(spec.episode));
   const auto missing = std::find(received_.begin(), received_.end(), false);
   if (missing != received_.end())
     throw EpisodeError("episode " + std::to_string(spec.episode) + ": no ShaftSpeeds of step " +

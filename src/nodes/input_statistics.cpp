@@ -5,7 +5,14 @@
 namespace ppo_tracking::nodes {
 
 InputStatistics::InputStatistics(ros::NodeHandle& private_handle)
-    : service_(private_handle.advertiseService("get_statistics", &InputStatistics::serve, this)) {}
+    : service_(private_handle.advertiseService("get_statistics", &InputStatistics::serve, this)),
+      diagnostics_(private_handle) {
+  diagnostics_.add("inputs", [this](diagnostic_updater::DiagnosticStatusWrapper& status) {
+    const GetStatistics::Response now = snapshot();
+    reportInputs(now, reported_, status);
+    reported_ = now;
+  });
+}
 
 void InputStatistics::reject(const std::string& reason, const std::string& subject,
                              const std::string& detail) {
@@ -14,6 +21,12 @@ void InputStatistics::reject(const std::string& reason, const std::string& subje
 }
 
 bool InputStatistics::serve(GetStatistics::Request&, GetStatistics::Response& response) {
+  response = snapshot();
+  return true;
+}
+
+GetStatistics::Response InputStatistics::snapshot() const {
+  GetStatistics::Response response;
   response.received = received_;
   response.rejected = 0;
   for (const auto& [reason, count] : rejections_) {
@@ -24,7 +37,7 @@ bool InputStatistics::serve(GetStatistics::Request&, GetStatistics::Response& re
   response.steps = steps_;
   response.timeouts = timeouts_;
   response.missed_deadlines = missed_deadlines_;
-  return true;
+  return response;
 }
 
 }  // namespace ppo_tracking::nodes

@@ -1,6 +1,7 @@
 #include "ppo_tracking/nodes/pi_controller.hpp"
 
 #include <ros/console.h>
+#include <ros/init.h>
 
 #include <cmath>
 #include <filesystem>
@@ -12,27 +13,23 @@ namespace ppo_tracking::nodes {
 
 namespace {
 
-PiGains loadOrFitGains(const ParameterReader& parameters, const Experiment& experiment) {
-  const std::string path = parameters.text("gains_file");
-  if (!std::filesystem::exists(path)) {
-    if (!parameters.boolean("fit_if_missing", false))
-      parameters.fail("gains_file", "no file " + path +
-                                        "; create it with `rosrun ppo_tracking fit_pi_gains "
-                                        "--experiment " +
-                                        experiment.name() + " --output " + path +
-                                        "` or set ~fit_if_missing");
-    ROS_INFO("no PI gains file %s: fitting the gains on the %d training references of %s",
-             path.c_str(), experiment.config().training_references, experiment.name().c_str());
-    const PiFitResult fit =
-        PiGainFit(experiment, loadPiFitConfig(parameters.configDir() + "/pi_fit.yaml")).fit();
-    writePiGains(path, experiment.name(), fit.gains, fit.cost);
-    ROS_INFO("wrote %s", path.c_str());
-  }
+PiGains loadGains(const ParameterReader& parameters, const std::string& path) {
   try {
     return loadPiGains(path);
   } catch (const std::exception& e) {
     parameters.fail("gains_file", e.what());
   }
+}
+
+PiGains fitGains(const ParameterReader& parameters, const Experiment& experiment,
+                 const std::string& path) {
+  ROS_INFO("no PI gains file %s: fitting the gains on the %d training references of %s",
+           path.c_str(), experiment.config().training_references, experiment.name().c_str());
+  const PiFitResult fit =
+      PiGainFit(experiment, loadPiFitConfig(parameters.configDir() + "/pi_fit.yaml")).fit();
+  writePiGains(path, experiment.name(), fit.gains, fit.cost);
+  ROS_INFO("wrote %s", path.c_str());
+  return loadGains(parameters, path);
 }
 
 }  // namespace
@@ -43,13 +40,48 @@ PiControllerNode::PiControllerNode(ros::NodeHandle& handle, ros::NodeHandle& pri
 
 PiControllerNode::PiControllerNode(ros::NodeHandle& handle, ros::NodeHandle& private_handle,
                                    const ParameterReader& parameters, const Experiment& experiment)
-    : plant_(experiment.plant().drive_train),
-      loop_(handle, private_handle, parameters, /*horizon=*/0,
-            [this]() -> Controller* { return &controllerForEpisode(); }),
-      gains_(loadOrFitGains(parameters, experiment)),
-      set_gains_(
-          private_handle.advertiseService("set_pi_gains", &PiControllerNode::setGains, this)) {
+    : handle_(handle),
+      private_handle_(private_handle),
+      parameters_(parameters),
+      plant_(experiment.plant().drive_train) {
+  const std::string path = parameters.text("gains_file");
+  if (std::filesystem::exists(path)) {
+    start(loadGains(parameters, path));
+    return;
+  }
+  if (!parameters.boolean("fit_if_missing", false))
+    parameters.fail("gains_file", "no file " + path +
+                                      "; create it with `rosrun ppo_tracking fit_pi_gains "
+                                      "--experiment " +
+                                      experiment.name() + " --output " + path +
+                                      "` or set ~fit_if_missing");
+  fit_ = std::thread([this, experiment, path] {
+    try {
+      start(fitGains(parameters_, experiment, path));
+    } catch (const std::exception& e) {
+      ROS_FATAL("%s", e.what());
+      ros::requestShutdown();
+    }
+  });
+}
+
+PiControllerNode::~PiControllerNode() {
+  if (fit_.joinable()) fit_.join();
+}
+
+void PiControllerNode::start(const PiGains& gains) {
+  gains_ = gains;
   ROS_INFO("PI gains K_P = %.6g, K_I = %.6g", gains_.proportional, gains_.integral);
+  loop_.emplace(handle_, private_handle_, parameters_, /*horizon=*/0,
+                [this]() -> Controller* { return &controllerForEpisode(); });
+  set_gains_ = private_handle_.advertiseService("set_pi_gains", &PiControllerNode::setGains, this);
+  reconfigure_.emplace(reconfigure_mutex_, private_handle_);
+  PiGainsConfig config;
+  config.proportional = gains_.proportional;
+  config.integral = gains_.integral;
+  reconfigure_->updateConfig(config);
+  reconfigure_->setCallback(
+      [this](PiGainsConfig& changed, std::uint32_t level) { reconfigure(changed, level); });
 }
 
 Controller& PiControllerNode::controllerForEpisode() {
@@ -57,23 +89,43 @@ Controller& PiControllerNode::controllerForEpisode() {
   return *controller_;
 }
 
-bool PiControllerNode::setGains(SetPiGains::Request& request, SetPiGains::Response& response) {
-  InputStatistics& statistics = loop_.statistics();
+bool PiControllerNode::applyGains(const PiGains& gains, const std::string& subject,
+                                  std::string& message) {
+  InputStatistics& statistics = loop_->statistics();
   statistics.received();
-  const bool valid = std::isfinite(request.proportional) && std::isfinite(request.integral);
-  const std::string gains = "K_P = " + std::to_string(request.proportional) +
-                            ", K_I = " + std::to_string(request.integral);
-  if (!valid) {
-    statistics.reject("invalid gains", "SetPiGains", gains + ": both must be finite");
-    response.ok = false;
-    response.message = "invalid gains " + gains + ": both must be finite";
-    return true;
+  const std::string text =
+      "K_P = " + std::to_string(gains.proportional) + ", K_I = " + std::to_string(gains.integral);
+  if (!std::isfinite(gains.proportional) || !std::isfinite(gains.integral)) {
+    statistics.reject("invalid gains", subject, text + ": both must be finite");
+    message = "invalid gains " + text + ": both must be finite";
+    return false;
   }
-  gains_ = {request.proportional, request.integral};
-  response.ok = true;
-  response.message = "gains " + gains + " apply from the next episode on";
-  ROS_INFO("%s", response.message.c_str());
+  gains_ = gains;
+  message = "gains " + text + " apply from the next episode on";
+  ROS_INFO("%s", message.c_str());
   return true;
+}
+
+bool PiControllerNode::setGains(SetPiGains::Request& request, SetPiGains::Response& response) {
+  response.ok =
+      applyGains({request.proportional, request.integral}, "SetPiGains", response.message);
+  if (response.ok) {
+    PiGainsConfig config;
+    config.proportional = gains_.proportional;
+    config.integral = gains_.integral;
+    reconfigure_->updateConfig(config);
+  }
+  return true;
+}
+
+void PiControllerNode::reconfigure(PiGainsConfig& config, std::uint32_t) {
+  // The server calls back once at setCallback, with the gains it has.
+  if (config.proportional == gains_.proportional && config.integral == gains_.integral) return;
+  std::string message;
+  if (!applyGains({config.proportional, config.integral}, "dynamic_reconfigure", message)) {
+    config.proportional = gains_.proportional;
+    config.integral = gains_.integral;
+  }
 }
 
 }  // namespace ppo_tracking::nodes

@@ -3,6 +3,7 @@
 #include <ros/console.h>
 #include <ros/transport_hints.h>
 #include <rosgraph_msgs/Clock.h>
+#include <boost/make_shared.hpp>
 
 #include <cmath>
 #include <sstream>
@@ -132,7 +133,7 @@ ros::Time PlantNode::advanceClock() {
   ++clock_ticks_;
   rosgraph_msgs::Clock clock;
   clock.clock.fromSec(static_cast<double>(clock_ticks_) * time_step_);
-  clock_.publish(clock);
+  clock_.publish(boost::make_shared<rosgraph_msgs::Clock>(clock));
   return clock.clock;
 }
 
@@ -149,7 +150,7 @@ void PlantNode::publishSpeeds(double reward) {
   speeds.reward = reward;
   speeds.episode_end = environment_->finished();
   last_published_ = ros::WallTime::now();
-  speeds_.publish(speeds);
+  speeds_.publish(boost::make_shared<ShaftSpeeds>(std::move(speeds)));
 }
 
 }  // namespace ppo_tracking::nodes

@@ -43,7 +43,11 @@ PpoPolicyNode::PpoPolicyNode(ros::NodeHandle& handle, ros::NodeHandle& private_h
                    loop_.peerTimeout()),
       load_policy_(
           private_handle.advertiseService("load_policy", &PpoPolicyNode::loadPolicy, this)),
-      set_policy_(private_handle.advertiseService("set_policy", &PpoPolicyNode::setPolicy, this)) {
+      set_policy_(private_handle.advertiseService("set_policy", &PpoPolicyNode::setPolicy, this)),
+      mode_(PpoPolicyConfig::__getDefault__()),
+      reconfigure_(reconfigure_mutex_, private_handle) {
+  reconfigure_.updateConfig(mode_);
+  reconfigure_.setCallback([this](PpoPolicyConfig& config, std::uint32_t) { reconfigure(config); });
   const std::string path = parameters.text("weights_file", "");
   if (path.empty()) {
     ROS_INFO("%s policy without weights: waiting for load_policy or set_policy",
@@ -52,7 +56,7 @@ PpoPolicyNode::PpoPolicyNode(ros::NodeHandle& handle, ros::NodeHandle& private_h
   }
   try {
     next_.emplace(Policy{makePolicyController(readWeightsFile(path, expectationOf(layout_))), false,
-                         Random(0), 0});
+                         Random(0), 0, true});
   } catch (const WeightsFileError& e) {
     parameters.fail("weights_file", e.what());
   }
@@ -63,7 +67,11 @@ Controller* PpoPolicyNode::controllerForEpisode() {
   if (next_) {
     current_.emplace(std::move(*next_));
     next_.reset();
+    if (current_->from_file) applyMode(*current_);
+  } else if (current_ && current_->from_file && mode_changed_) {
+    applyMode(*current_);
   }
+  mode_changed_ = false;
   if (!current_) return nullptr;
   current_->controller.explore(current_->exploring ? &current_->stream : nullptr);
   return &current_->controller;
@@ -81,15 +89,29 @@ void PpoPolicyNode::acted(const ShaftSpeeds& speeds, const ReferenceHorizon& hor
                      current_->stream.state());
 }
 
+void PpoPolicyNode::applyMode(Policy& policy) const {
+  policy.exploring = mode_.explore;
+  policy.stream = Random(static_cast<std::uint64_t>(mode_.seed));
+}
+
+void PpoPolicyNode::reconfigure(const PpoPolicyConfig& config) {
+  if (config.explore == mode_.explore && config.seed == mode_.seed) return;
+  mode_ = config;
+  mode_changed_ = true;
+  ROS_INFO("policies of a weights file %s from the next episode on",
+           mode_.explore ? ("explore (seed " + std::to_string(mode_.seed) + ")").c_str()
+                         : "act with their mean");
+}
+
 bool PpoPolicyNode::queue(const std::string& subject,
                           const std::function<PolicyWeights(const WeightsExpectation&)>& read,
                           bool exploring, const Random::State& stream, std::uint32_t version,
-                          std::string& message) {
+                          bool from_file, std::string& message) {
   InputStatistics& statistics = loop_.statistics();
   statistics.received();
   try {
     next_.emplace(Policy{makePolicyController(read(expectationOf(layout_))), exploring,
-                         Random::fromState(stream), version});
+                         Random::fromState(stream), version, from_file});
   } catch (const WeightsFileError& e) {
     const bool other_layout = e.reason() == WeightsFileError::Reason::Mismatch;
     statistics.reject(other_layout ? "weights of another layout" : "invalid weights", subject,
@@ -106,7 +128,7 @@ bool PpoPolicyNode::loadPolicy(LoadPolicy::Request& request, LoadPolicy::Respons
   response.ok = queue(
       "LoadPolicy (" + request.path + ")",
       [&](const WeightsExpectation& expected) { return readWeightsFile(request.path, expected); },
-      false, Random(0).state(), 0, response.message);
+      false, Random(0).state(), 0, true, response.message);
   if (response.ok) ROS_INFO("%s", response.message.c_str());
   return true;
 }
@@ -120,7 +142,8 @@ bool PpoPolicyNode::setPolicy(SetPolicy::Request& request, SetPolicy::Response& 
         return decodeWeights(std::string(update.weights.begin(), update.weights.end()),
                              "policy update (" + version + ")", expected);
       },
-      update.exploring, streamState(update.exploration_state), update.version, response.message);
+      update.exploring, streamState(update.exploration_state), update.version, false,
+      response.message);
   if (response.ok) ROS_DEBUG("%s", response.message.c_str());
   return true;
 }

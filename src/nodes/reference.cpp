@@ -1,6 +1,7 @@
 #include "ppo_tracking/nodes/reference.hpp"
 
 #include <ros/transport_hints.h>
+#include <boost/make_shared.hpp>
 
 #include "ppo_tracking/ReferenceHorizon.h"
 #include "ppo_tracking/nodes/peer_connections.hpp"
@@ -62,7 +63,7 @@ void ReferenceNode::onSpeeds(const ShaftSpeeds::ConstPtr& speeds) {
   horizon.values.resize(horizon_ + 1);
   reference_->horizon(static_cast<int>(speeds->step), horizon_, horizon.values.data());
   horizon.reference_class = reference_class_;
-  horizon_publisher_.publish(horizon);
+  horizon_publisher_.publish(boost::make_shared<ReferenceHorizon>(std::move(horizon)));
   statistics_.stepped();
 }
 

@@ -1,6 +1,7 @@
 #include "ppo_tracking/nodes/transition_recorder.hpp"
 
 #include <ros/console.h>
+#include <boost/make_shared.hpp>
 
 #include "ppo_tracking/nodes/controller_loop.hpp"
 #include "ppo_tracking/nodes/peer_connections.hpp"
@@ -61,7 +62,7 @@ void TransitionRecorder::complete(const ShaftSpeeds& speeds,
   if (!waitForSubscribers(publisher_, expected_subscribers_, peer_timeout_))
     ROS_WARN("publishing a Transition although %s",
              describeSubscribers(publisher_, expected_subscribers_).c_str());
-  publisher_.publish(transition);
+  publisher_.publish(boost::make_shared<Transition>(std::move(transition)));
 }
 
 }  // namespace ppo_tracking::nodes

@@ -57,8 +57,13 @@ class ControllerLoop {
  private:
   void act(const ShaftSpeeds& speeds, const ReferenceHorizon& horizon);
 
+  // /diagnostics warns when the controller call's p99 over the last second
+  // exceeds a tenth of the 10 ms step.
+  static constexpr double kLatencyWarnP99 = 1e-3;
+
   InputStatistics statistics_;
   LatencyRecorder latency_;
+  std::uint64_t latency_reported_ = 0;  // steps at the previous diagnostics report
   ros::WallDuration input_timeout_;
   ros::WallDuration peer_timeout_;
   std::uint32_t expected_subscribers_;

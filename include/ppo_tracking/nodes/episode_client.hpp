@@ -58,6 +58,9 @@ class EpisodeClient {
   // Throws EpisodeError when a reset is refused or the episode (with its
   // transitions) does not end within the episode timeout.
   PlayedEpisode play(const EpisodeSpec& spec);
+  // Ends the play() under way and every later one with EpisodeError, from
+  // any thread (a nodelet's destructor stops its driver's thread so).
+  void stop();
 
  private:
   void reset(ros::ServiceClient& service, const EpisodeSpec& spec);
@@ -84,6 +87,7 @@ class EpisodeClient {
   std::string controller_;
   std::map<std::uint32_t, Transition> transitions_;  // by step
   bool ended_ = false;
+  bool stopped_ = false;
 
   ros::AsyncSpinner spinner_;  // last: stops before the members it serves go
 };

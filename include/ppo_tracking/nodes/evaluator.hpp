@@ -19,6 +19,8 @@ class EvaluatorNode {
 
   // Plays every episode; returns the process exit code.
   int run();
+  // Makes run() return (with 1) after the episode under way; any thread.
+  void stop() { client_.stop(); }
 
  private:
   EvaluatorNode(ros::NodeHandle& handle, const ParameterReader& parameters);

@@ -8,15 +8,16 @@
 #include <string>
 
 #include "ppo_tracking/GetStatistics.h"
+#include "ppo_tracking/nodes/node_diagnostics.hpp"
 
 namespace ppo_tracking::nodes {
 
-// What a node received, rejected and did, served as ~get_statistics. Every
-// rejection is logged with ROS_WARN naming the message, the reason and the
-// offending detail.
+// What a node received, rejected and did, served as ~get_statistics and
+// reported on /diagnostics (reportInputs). Every rejection is logged with
+// ROS_WARN naming the message, the reason and the offending detail.
 class InputStatistics {
  public:
-  // Advertises ~get_statistics on the node's private handle.
+  // Advertises ~get_statistics and the node's diagnostics on its private handle.
   explicit InputStatistics(ros::NodeHandle& private_handle);
   InputStatistics(const InputStatistics&) = delete;
   InputStatistics& operator=(const InputStatistics&) = delete;
@@ -29,6 +30,10 @@ class InputStatistics {
   void timedOut() { ++timeouts_; }
   void missedDeadline() { ++missed_deadlines_; }
 
+  GetStatistics::Response snapshot() const;
+  // The node's /diagnostics, for more tasks than its inputs.
+  NodeDiagnostics& diagnostics() { return diagnostics_; }
+
  private:
   bool serve(GetStatistics::Request& request, GetStatistics::Response& response);
 
@@ -38,6 +43,8 @@ class InputStatistics {
   std::uint64_t missed_deadlines_ = 0;
   std::map<std::string, std::uint64_t> rejections_;
   ros::ServiceServer service_;
+  NodeDiagnostics diagnostics_;
+  GetStatistics::Response reported_;  // at the previous diagnostics report
 };
 
 }  // namespace ppo_tracking::nodes

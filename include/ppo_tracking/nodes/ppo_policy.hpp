@@ -1,5 +1,6 @@
 #pragma once
 
+#include <dynamic_reconfigure/server.h>
 #include <ros/node_handle.h>
 #include <ros/service_server.h>
 
@@ -9,6 +10,7 @@
 #include <string>
 
 #include "ppo_tracking/LoadPolicy.h"
+#include "ppo_tracking/PpoPolicyConfig.h"
 #include "ppo_tracking/SetPolicy.h"
 #include "ppo_tracking/control/argument.hpp"
 #include "ppo_tracking/nodes/controller_loop.hpp"
@@ -26,7 +28,10 @@ namespace ppo_tracking::nodes {
 // trainer hands over). New weights apply from the next episode on; weights
 // of another layout are refused and the node keeps its own. Publishes
 // T_cap = max(0, u) with the action, its log-probability and the policy
-// version, and each step's Transition for the trainer.
+// version, and each step's Transition for the trainer. dynamic_reconfigure
+// (cfg/PpoPolicy.cfg) switches the weights of a file between exploring
+// (samples from a stream seeded by `seed`) and evaluating (the mean), from
+// the next episode on; the trainer's weights bring their own switch.
 class PpoPolicyNode {
  public:
   PpoPolicyNode(ros::NodeHandle& handle, ros::NodeHandle& private_handle);
@@ -41,6 +46,7 @@ class PpoPolicyNode {
     bool exploring;
     Random stream;  // drawn from when exploring
     std::uint32_t version;
+    bool from_file;  // ~weights_file or ~load_policy: dynamic_reconfigure switches it
   };
 
   Controller* controllerForEpisode();
@@ -48,12 +54,16 @@ class PpoPolicyNode {
   void acted(const ShaftSpeeds& speeds, const ReferenceHorizon& horizon);
   bool loadPolicy(LoadPolicy::Request& request, LoadPolicy::Response& response);
   bool setPolicy(SetPolicy::Request& request, SetPolicy::Response& response);
+  void reconfigure(const PpoPolicyConfig& config);
+  // A file's policy explores or evaluates as dynamic_reconfigure last said.
+  void applyMode(Policy& policy) const;
   // Reads weights with `read` (which checks them against the node's layout)
   // and keeps them for the next episode; a refusal is counted, logged and
   // returned as the message.
   bool queue(const std::string& subject,
              const std::function<PolicyWeights(const WeightsExpectation&)>& read, bool exploring,
-             const Random::State& stream, std::uint32_t version, std::string& message);
+             const Random::State& stream, std::uint32_t version, bool from_file,
+             std::string& message);
 
   ArgumentLayout layout_;
   ControllerLoop loop_;
@@ -62,6 +72,10 @@ class PpoPolicyNode {
   std::optional<Policy> current_;
   ros::ServiceServer load_policy_;
   ros::ServiceServer set_policy_;
+  PpoPolicyConfig mode_;       // explore, seed
+  bool mode_changed_ = false;  // applies to the current file policy from the next episode
+  boost::recursive_mutex reconfigure_mutex_;  // the server's, held by updateConfig
+  dynamic_reconfigure::Server<PpoPolicyConfig> reconfigure_;
 };
 
 }  // namespace ppo_tracking::nodes

@@ -30,6 +30,8 @@ class TrainerNode {
 
   // Trains (or resumes, or skips a finished run); returns the exit code.
   int run();
+  // Makes run() return (with 1) after the episode under way; any thread.
+  void stop() { client_.stop(); }
 
  private:
   TrainerNode(ros::NodeHandle& handle, const ParameterReader& parameters);

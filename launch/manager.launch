@@ -1,0 +1,19 @@
+<!-- The nodelet manager of a one-process graph (experiment.launch
+     nodelets:=true): the node launch files load into it with
+     manager:=<name>. Required: when it ends (the trainer or the evaluator
+     shuts it down when done) the launch ends. -->
+<launch>
+  <arg name="manager" default="ppo_tracking_manager"/>
+  <arg name="required" default="true" doc="the launch ends with the manager"/>
+  <arg name="threads" default="4"
+       doc="worker threads; each nodelet's callbacks run one at a time, on any of them"/>
+
+  <node name="$(arg manager)" pkg="nodelet" type="nodelet" args="manager" output="screen"
+        required="$(arg required)">
+    <!-- The megabyte buffers of each weights update stay mapped between
+         episodes instead of being fresh (page-faulting) memory every time. -->
+    <env name="MALLOC_MMAP_THRESHOLD_" value="67108864"/>
+    <env name="MALLOC_TRIM_THRESHOLD_" value="268435456"/>
+    <param name="num_worker_threads" value="$(arg threads)"/>
+  </node>
+</launch>
