@@ -41,7 +41,7 @@
   </include>
   <node name="ros_$(arg bench)" pkg="$(eval 'nodelet' if arg('nodelets') else 'ppo_tracking')"
         type="$(eval 'nodelet' if arg('nodelets') else 'ros_' + arg('bench'))"
-        args="$(eval 'load ppo_tracking/ros_' + arg('bench') + ' ' + arg('manager') if arg('nodelets') else '')"
+        args="$(eval 'load ppo_tracking/ros_' + arg('bench') + ' ' + arg('manager') + ' --no-bond' if arg('nodelets') else '')"
         output="screen" required="true">
     <param name="experiment" value="$(arg experiment)"/>
     <param name="argument" value="RPPO$(arg horizon)"/>

@@ -3,7 +3,7 @@
   <arg name="manager" default="" doc="nodelet manager to load the node into (launch/manager.launch); empty: its own process"/>
   <arg name="package" value="$(eval 'nodelet' if arg('manager') else 'ppo_tracking')"/>
   <arg name="type" value="$(eval 'nodelet' if arg('manager') else 'oracle')"/>
-  <arg name="load" value="$(eval 'load ppo_tracking/oracle ' + arg('manager') if arg('manager') else '')"/>
+  <arg name="load" value="$(eval 'load ppo_tracking/oracle ' + arg('manager') + ' --no-bond' if arg('manager') else '')"/>
   <arg name="experiment" doc="smooth | discontinuities | offsets (config/experiments/)"/>
   <arg name="horizon" doc="N future reference values the oracle plans over"/>
   <arg name="torque_subscribers" default="1" doc="clutch_torque subscribers the first torque waits for"/>

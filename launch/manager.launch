@@ -1,14 +1,21 @@
 <!-- The nodelet manager of a one-process graph (experiment.launch
      nodelets:=true): the node launch files load into it with
      manager:=<name>. Required: when it ends (the trainer or the evaluator
-     shuts it down when done) the launch ends. -->
+     shuts it down when done) the launch ends. The node launch files load
+     without bonds (nodelet load with its no-bond option): libnodeletlib 1.10 segfaults when it
+     exits with loaders still bonded (its LoaderROS breaks the bonds after
+     the callback manager is gone, and the bond callback unloads into it);
+     without bonds the loaders unload through the service when roslaunch
+     stops them, and the manager being required ends the launch. -->
 <launch>
   <arg name="manager" default="ppo_tracking_manager"/>
   <arg name="required" default="true" doc="the launch ends with the manager"/>
+  <arg name="prefix" default="" doc="launch-prefix of the manager: taskset -c 1, gdb -ex run --args"/>
   <arg name="threads" default="4"
        doc="worker threads; each nodelet's callbacks run one at a time, on any of them"/>
 
   <node name="$(arg manager)" pkg="nodelet" type="nodelet" args="manager" output="screen"
+        launch-prefix="$(arg prefix)"
         required="$(arg required)">
     <!-- The megabyte buffers of each weights update stay mapped between
          episodes instead of being fresh (page-faulting) memory every time. -->

@@ -5,7 +5,7 @@
   <arg name="manager" default="" doc="nodelet manager to load the node into (launch/manager.launch); empty: its own process"/>
   <arg name="package" value="$(eval 'nodelet' if arg('manager') else 'ppo_tracking')"/>
   <arg name="type" value="$(eval 'nodelet' if arg('manager') else 'evaluator')"/>
-  <arg name="load" value="$(eval 'load ppo_tracking/evaluator ' + arg('manager') if arg('manager') else '')"/>
+  <arg name="load" value="$(eval 'load ppo_tracking/evaluator ' + arg('manager') + ' --no-bond' if arg('manager') else '')"/>
   <arg name="experiment" doc="smooth | discontinuities | offsets (config/experiments/)"/>
   <arg name="reference_set" default="test" doc="training | evaluation | test"/>
   <arg name="first_reference" default="0" doc="index of the first reference of the set"/>

@@ -6,7 +6,7 @@
   <arg name="manager" default="" doc="nodelet manager to load the node into (launch/manager.launch); empty: its own process"/>
   <arg name="package" value="$(eval 'nodelet' if arg('manager') else 'ppo_tracking')"/>
   <arg name="type" value="$(eval 'nodelet' if arg('manager') else 'trainer')"/>
-  <arg name="load" value="$(eval 'load ppo_tracking/trainer ' + arg('manager') if arg('manager') else '')"/>
+  <arg name="load" value="$(eval 'load ppo_tracking/trainer ' + arg('manager') + ' --no-bond' if arg('manager') else '')"/>
   <arg name="experiment" doc="smooth | discontinuities | offsets (config/experiments/)"/>
   <arg name="argument" doc="the policy node's layout: CPPO, GPPO1, RPPO3, ..."/>
   <arg name="run" default="0" doc="run r: its random streams and its evaluation reference"/>

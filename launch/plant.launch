@@ -3,7 +3,7 @@
   <arg name="manager" default="" doc="nodelet manager to load the node into (launch/manager.launch); empty: its own process"/>
   <arg name="package" value="$(eval 'nodelet' if arg('manager') else 'ppo_tracking')"/>
   <arg name="type" value="$(eval 'nodelet' if arg('manager') else 'plant')"/>
-  <arg name="load" value="$(eval 'load ppo_tracking/plant ' + arg('manager') if arg('manager') else '')"/>
+  <arg name="load" value="$(eval 'load ppo_tracking/plant ' + arg('manager') + ' --no-bond' if arg('manager') else '')"/>
   <arg name="experiment" doc="smooth | discontinuities | offsets (config/experiments/)"/>
   <arg name="realtime" default="false" doc="advance on a 100 Hz wall timer instead of per torque"/>
   <arg name="expected_subscribers" default="2" doc="shaft_speeds subscribers a reset waits for"/>

@@ -4,7 +4,7 @@
   <arg name="manager" default="" doc="nodelet manager to load the node into (launch/manager.launch); empty: its own process"/>
   <arg name="package" value="$(eval 'nodelet' if arg('manager') else 'ppo_tracking')"/>
   <arg name="type" value="$(eval 'nodelet' if arg('manager') else 'ppo_policy')"/>
-  <arg name="load" value="$(eval 'load ppo_tracking/ppo_policy ' + arg('manager') if arg('manager') else '')"/>
+  <arg name="load" value="$(eval 'load ppo_tracking/ppo_policy ' + arg('manager') + ' --no-bond' if arg('manager') else '')"/>
   <arg name="argument" doc="CPPO, or GPPO or RPPO with N appended: GPPO1, RPPO3"/>
   <arg name="policy_weights" default=""
        doc="weights to act with from the first episode; empty: wait for load_policy or the trainer"/>

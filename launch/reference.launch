@@ -3,7 +3,7 @@
   <arg name="manager" default="" doc="nodelet manager to load the node into (launch/manager.launch); empty: its own process"/>
   <arg name="package" value="$(eval 'nodelet' if arg('manager') else 'ppo_tracking')"/>
   <arg name="type" value="$(eval 'nodelet' if arg('manager') else 'reference')"/>
-  <arg name="load" value="$(eval 'load ppo_tracking/reference ' + arg('manager') if arg('manager') else '')"/>
+  <arg name="load" value="$(eval 'load ppo_tracking/reference ' + arg('manager') + ' --no-bond' if arg('manager') else '')"/>
   <arg name="experiment" doc="smooth | discontinuities | offsets (config/experiments/)"/>
   <arg name="horizon" doc="N: the controller sees r_k .. r_k+N (0 for PI)"/>
 
