@@ -27,22 +27,20 @@
   <depend>libceres-dev</depend>
   <depend>yaml-cpp</depend>
   <depend>nlohmann-json-dev</depend>
-  <build_depend>libcli11-dev</build_depend>
+  <build_depend>cli11</build_depend>
 
   <exec_depend>roslaunch</exec_depend>
   <exec_depend>diagnostic_aggregator</exec_depend>
   <exec_depend>rosdiagnostic</exec_depend>
   <exec_depend>rosbag</exec_depend>
   <exec_depend>python3</exec_depend>
-  <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
-  <exec_depend>python3-yaml</exec_depend>
 
   <test_depend>roslaunch</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>
   <test_depend>gtest</test_depend>
-  <test_depend>rospy</test_depend>
+  <test_depend>python3-yaml</test_depend>
 
   <export>
     <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
