@@ -17,10 +17,12 @@
   <arg name="nodelets" default="$(eval not arg('realtime'))"
        doc="one nodelet manager for the graph and the bench (as experiment.launch)"/>
   <arg name="manager" value="$(eval 'ppo_tracking_manager' if arg('nodelets') else '')"/>
+  <arg name="threads" default="4" doc="worker threads of the nodelet manager"/>
 
   <param name="use_sim_time" value="$(arg sim_time)"/>
   <include if="$(arg nodelets)" file="$(find ppo_tracking)/launch/manager.launch">
     <arg name="manager" value="$(arg manager)"/>
+    <arg name="threads" value="$(arg threads)"/>
   </include>
   <include file="$(find ppo_tracking)/launch/plant.launch">
     <arg name="manager" value="$(arg manager)"/>
