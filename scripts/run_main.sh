@@ -2,10 +2,10 @@
 # Command one of the README: installs, builds and runs the default experiment
 # end to end on the smooth references: fits the PI gains with Ceres, trains a
 # short RPPO1 run (EPISODES, default 200 of the paper's 2000) through the ROS
-# graph (roslaunch: plant, reference, ppo_policy and trainer nodes in
-# lock-step), then scores PI, the preview oracle and the trained policy on
-# the 100 shared test references and prints the table. Results land in
-# results/main/.
+# graph (roslaunch: plant, reference, ppo_policy and trainer nodelets in one
+# nodelet manager, in lock-step), then scores PI, the preview oracle and the
+# trained policy on the 100 shared test references and prints the table.
+# Results land in results/main/.
 set -eo pipefail
 export PATH=/usr/bin:$PATH
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
