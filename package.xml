@@ -23,6 +23,7 @@
   <depend>diagnostic_updater</depend>
   <depend>diagnostic_msgs</depend>
   <depend>dynamic_reconfigure</depend>
+  <build_depend>pluginlib</build_depend>
   <depend>eigen</depend>
   <depend>libceres-dev</depend>
   <depend>yaml-cpp</depend>
