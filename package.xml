@@ -19,6 +19,11 @@
   <depend>roslib</depend>
   <depend>std_msgs</depend>
   <depend>rosgraph_msgs</depend>
+  <depend>nodelet</depend>
+  <depend>diagnostic_updater</depend>
+  <depend>diagnostic_msgs</depend>
+  <depend>dynamic_reconfigure</depend>
+  <build_depend>pluginlib</build_depend>
   <depend>eigen</depend>
   <depend>libceres-dev</depend>
   <depend>yaml-cpp</depend>
@@ -26,6 +31,8 @@
   <build_depend>cli11</build_depend>
 
   <exec_depend>roslaunch</exec_depend>
+  <exec_depend>diagnostic_aggregator</exec_depend>
+  <exec_depend>rosdiagnostic</exec_depend>
   <exec_depend>rosbag</exec_depend>
   <exec_depend>python3</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
@@ -38,4 +45,9 @@
   <test_depend>rosunit</test_depend>
   <test_depend>gtest</test_depend>
   <test_depend>python3-yaml</test_depend>
+
+  <export>
+    <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
+    <nodelet plugin="${prefix}/bench/nodelet_plugins.xml"/>
+  </export>
 </package>
