@@ -4,6 +4,9 @@ function(ppo_tracking_target_options target)
   # GCC 12 reports a false "may be used uninitialized" inside its own AVX-512
   # intrinsics when Eigen is compiled with -march=native (GCC bug 105593).
   target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    target_compile_options(${target} PRIVATE -Wno-unknown-warning-option)
+  endif()
   if(PPO_TRACKING_NATIVE)
     target_compile_options(${target} PRIVATE -march=native)
   endif()

@@ -43,9 +43,13 @@ endfunction()
 ppo_tracking_rostest(graph_equality_test graph_equality_pi graph_equality_oracle
                      graph_equality_policy)
 ppo_tracking_rostest(plant_rejection_test plant_rejection)
-ppo_tracking_rostest(controller_rejection_test controller_rejection)
+ppo_tracking_rostest(controller_rejection_test controller_rejection controller_rejection_oracle)
 ppo_tracking_rostest(policy_rejection_test policy_rejection)
 ppo_tracking_rostest(trainer_equality_test trainer_equality)
+
+# A plant killed mid-evaluation: the finished episodes stay on disk and a
+# relaunch completes the evaluation.
+add_test(NAME node_death COMMAND ${PROJECT_SOURCE_DIR}/test/ros/node_death_test.sh)
 
 # `catkin_make install` into a temporary prefix, then the installed tool, the
 # lock-step graph (with a bag recorded into a new folder) and a downstream

@@ -64,7 +64,7 @@ done
 all_policies=$(IFS=,; echo "${all[*]}")
 for tested in "${experiments[@]}" "$root/config/experiments/recorded_profile.yaml"; do
   name=$(basename "$tested" .yaml)
-  "$bin/evaluate" --experiment "$tested" --pi-gains "$results/smooth/pi_gains.yaml" \
+  "$bin/evaluate" --experiment "$tested" --pi-gains "smooth=$results/smooth/pi_gains.yaml" \
     --oracle-horizons 0,1,3 --policies "$all_policies" \
     --output "$results/generalisation/$name.json" >/dev/null
 done

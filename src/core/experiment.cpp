@@ -7,20 +7,30 @@
 
 namespace ppo_tracking {
 
+namespace {
+
+constexpr double kMaxConfigSpeed = 1e4;  // rad/s, ~95000 rpm
+
+}  // namespace
+
 PlantConfig loadPlantConfig(const std::string& path) {
   ConfigSection plant = ConfigSection::fromFile(path, "plant");
   PlantConfig c;
   DriveTrainParameters& d = c.drive_train;
-  d.input_inertia = plant.number("input_inertia", Range::positive());
-  d.output_inertia = plant.number("output_inertia", Range::positive());
-  d.transmission_ratio = plant.number("transmission_ratio", Range::positive());
-  d.input_torque = plant.number("input_torque", Range::nonNegative());
-  d.output_damping = plant.number("output_damping", Range::positive());
-  d.time_step = plant.number("time_step", Range::positive());
-  d.initial_slip = plant.number("initial_slip", Range::any());
+  // Physical ranges, wide around the paper's plant (speeds ~209 rad/s,
+  // torques ~20 Nm): beyond them a simulation leaves the doubles' range.
+  const Range positive{0.0, 1e6, /*min_exclusive=*/true};
+  const Range speed = Range::between(-kMaxConfigSpeed, kMaxConfigSpeed);
+  d.input_inertia = plant.number("input_inertia", positive);
+  d.output_inertia = plant.number("output_inertia", positive);
+  d.transmission_ratio = plant.number("transmission_ratio", positive);
+  d.input_torque = plant.number("input_torque", Range::between(0.0, 1e4));
+  d.output_damping = plant.number("output_damping", positive);
+  d.time_step = plant.number("time_step", Range{0.0, 10.0, true});
+  d.initial_slip = plant.number("initial_slip", speed);
   ConfigSection operating_point = plant.section("operating_point");
-  c.operating_point.input_speed = operating_point.number("input_speed", Range::any());
-  c.operating_point.output_speed = operating_point.number("output_speed", Range::any());
+  c.operating_point.input_speed = operating_point.number("input_speed", speed);
+  c.operating_point.output_speed = operating_point.number("output_speed", speed);
   operating_point.finish();
   plant.finish();
   return c;
@@ -41,20 +51,20 @@ ExperimentConfig loadExperimentConfig(const std::string& path) {
   } else {
     r.steps = static_cast<int>(reference.integer("steps", 1, 1000000));
     r.knots = static_cast<int>(reference.integer("knots", 4, r.steps + 1));
-    r.knot_amplitude = reference.number("knot_amplitude", Range::nonNegative());
-    r.offsets = reference.numbers("offsets", Range::any());
+    r.knot_amplitude = reference.number("knot_amplitude", Range::between(0.0, kMaxConfigSpeed));
+    r.offsets = reference.numbers("offsets", Range::between(-kMaxConfigSpeed, kMaxConfigSpeed));
   }
   if (r.class_name == "discontinuities") {
     r.min_jumps = static_cast<int>(reference.integer("min_jumps", 0, r.steps - 1));
     r.max_jumps = static_cast<int>(reference.integer("max_jumps", r.min_jumps, r.steps - 1));
-    r.jump_amplitude = reference.number("jump_amplitude", Range::nonNegative());
+    r.jump_amplitude = reference.number("jump_amplitude", Range::between(0.0, kMaxConfigSpeed));
   }
   reference.finish();
 
-  c.reward_beta = experiment.number("reward_beta", Range::nonNegative());
+  c.reward_beta = experiment.number("reward_beta", Range::between(0.0, 1e3));
   ConfigSection lag = experiment.section("lag");
   c.lag.enabled = lag.boolean("enabled");
-  c.lag.cutoff_frequency = lag.number("cutoff_frequency", Range::positive());
+  c.lag.cutoff_frequency = lag.number("cutoff_frequency", Range{0.0, 1e6, true});
   lag.finish();
 
   ConfigSection seeds = experiment.section("seeds");

@@ -2,6 +2,8 @@
 
 #include <ros/console.h>
 
+#include <cmath>
+#include <cstdio>
 #include <string>
 
 namespace ppo_tracking::nodes {
@@ -13,27 +15,51 @@ std::string describe(const char* type, std::uint32_t episode, std::uint32_t step
          std::to_string(step) + ")";
 }
 
+struct BadValue {
+  const char* reason;
+  std::string detail;
+};
+
+// Why `value` (named `field`) is no input a controller may act on, if it is not.
+std::optional<BadValue> checkValue(const std::string& field, double value, double limit,
+                                   const char* unit) {
+  char text[128];
+  if (!std::isfinite(value)) {
+    std::snprintf(text, sizeof text, "%s = %g", field.c_str(), value);
+    return BadValue{"non-finite input", text};
+  }
+  if (std::abs(value) <= limit) return std::nullopt;
+  std::snprintf(text, sizeof text, "%s = %g outside [-%g, %g] %s", field.c_str(), value, limit,
+                limit, unit);
+  return BadValue{"input out of range", text};
+}
+
 }  // namespace
 
-ControllerInputPairing::ControllerInputPairing(int horizon, ros::WallDuration timeout,
+ControllerInputPairing::ControllerInputPairing(int horizon, InputRange range,
+                                               ros::WallDuration timeout,
                                                InputStatistics& statistics, Handler handler)
     : horizon_values_(static_cast<std::size_t>(horizon) + 1),
+      range_(range),
       timeout_(timeout),
       statistics_(statistics),
       handler_(std::move(handler)) {}
+
+std::string ControllerInputPairing::actedOn() const {
+  return "the controller has acted on episode " + std::to_string(last_handed_on_->first) +
+         " step " + std::to_string(last_handed_on_->second);
+}
 
 template <typename Message>
 bool ControllerInputPairing::accept(PendingMap<Message>& pending, const Message& message,
                                     const char* type, ros::WallTime now) {
   const StepKey key{message.episode, message.step};
   const std::string subject = describe(type, message.episode, message.step);
-  if (last_handed_on_ && key <= *last_handed_on_) {
-    const bool older_episode = key.first < last_handed_on_->first;
-    statistics_.reject(older_episode ? "older episode" : "stale step", subject,
-                       "the controller has acted on episode " +
-                           std::to_string(last_handed_on_->first) + " step " +
-                           std::to_string(last_handed_on_->second));
-    return false;
+  if (last_handed_on_) {
+    if (key.first == last_handed_on_->first && key.second <= last_handed_on_->second) {
+      statistics_.reject("stale step", subject, actedOn());
+      return false;
+    }
   }
   if (!pending.emplace(key, Pending<Message>{message, now}).second) {
     statistics_.reject("duplicate step", subject, "one is already waiting for its partner");
@@ -42,21 +68,42 @@ bool ControllerInputPairing::accept(PendingMap<Message>& pending, const Message&
   return true;
 }
 
+bool ControllerInputPairing::valid(const ShaftSpeeds& speeds) {
+  std::optional<BadValue> bad = checkValue("w_in", speeds.w_in, range_.max_speed, "rad/s");
+  if (!bad) bad = checkValue("w_out", speeds.w_out, range_.max_speed, "rad/s");
+  if (!bad) bad = checkValue("lagged_torque", speeds.lagged_torque, range_.max_torque, "Nm");
+  if (!bad) return true;
+  statistics_.reject(bad->reason, describe("ShaftSpeeds", speeds.episode, speeds.step),
+                     bad->detail);
+  return false;
+}
+
+bool ControllerInputPairing::valid(const ReferenceHorizon& horizon) {
+  const std::string subject = describe("ReferenceHorizon", horizon.episode, horizon.step);
+  if (horizon.values.size() != horizon_values_) {
+    statistics_.reject("wrong horizon length", subject,
+                       std::to_string(horizon.values.size()) +
+                           " values, expected N + 1 = " + std::to_string(horizon_values_));
+    return false;
+  }
+  for (std::size_t j = 0; j < horizon.values.size(); ++j)
+    if (const std::optional<BadValue> bad = checkValue(
+            "values[" + std::to_string(j) + "]", horizon.values[j], range_.max_speed, "rad/s")) {
+      statistics_.reject(bad->reason, subject, bad->detail);
+      return false;
+    }
+  return true;
+}
+
 void ControllerInputPairing::addSpeeds(const ShaftSpeeds& speeds, ros::WallTime now) {
   statistics_.received();
-  if (accept(speeds_, speeds, "ShaftSpeeds", now)) handOnIfPaired({speeds.episode, speeds.step});
+  if (valid(speeds) && accept(speeds_, speeds, "ShaftSpeeds", now))
+    handOnIfPaired({speeds.episode, speeds.step});
 }
 
 void ControllerInputPairing::addHorizon(const ReferenceHorizon& horizon, ros::WallTime now) {
   statistics_.received();
-  if (horizon.values.size() != horizon_values_) {
-    statistics_.reject("wrong horizon length",
-                       describe("ReferenceHorizon", horizon.episode, horizon.step),
-                       std::to_string(horizon.values.size()) +
-                           " values, expected N + 1 = " + std::to_string(horizon_values_));
-    return;
-  }
-  if (accept(horizons_, horizon, "ReferenceHorizon", now))
+  if (valid(horizon) && accept(horizons_, horizon, "ReferenceHorizon", now))
     handOnIfPaired({horizon.episode, horizon.step});
 }
 
@@ -68,6 +115,14 @@ void ControllerInputPairing::handOnIfPaired(const StepKey& key) {
   const ReferenceHorizon paired_horizon = std::move(horizon->second.message);
   speeds_.erase(speeds);
   horizons_.erase(horizon);
+  // Another episode starts at its step 0: the rest of an episode a stray
+  // step 0 interrupted is refused, not acted on by a controller reset for it.
+  if (last_handed_on_ && key.first != last_handed_on_->first && key.second != 0) {
+    statistics_.reject("other episode",
+                       describe("ShaftSpeeds and ReferenceHorizon", key.first, key.second),
+                       actedOn() + "; another episode starts at step 0");
+    return;
+  }
   last_handed_on_ = key;
   handler_(paired_speeds, paired_horizon);
 }

@@ -25,7 +25,10 @@ ControllerLoop::ControllerLoop(ros::NodeHandle& handle, ros::NodeHandle& private
       input_timeout_(parameters.seconds("input_timeout", 1.0)),
       peer_timeout_(parameters.seconds("peer_timeout", 30.0)),
       expected_subscribers_(parameters.integer("expected_subscribers", 1, 100, 1)),
-      pairing_(horizon, input_timeout_, statistics_,
+      pairing_(horizon,
+               {parameters.number("max_speed", 0.0, 1e6, 1e4),
+                parameters.number("max_torque", 0.0, 1e7, 1e4)},
+               input_timeout_, statistics_,
                [this](const ShaftSpeeds& speeds, const ReferenceHorizon& reference) {
                  act(speeds, reference);
                }),

@@ -1,9 +1,11 @@
 #include "ppo_tracking/nodes/episode_client.hpp"
 
+#include <ros/init.h>
 #include <ros/service.h>
 #include <ros/transport_hints.h>
 
 #include <algorithm>
+#include <chrono>
 #include <numeric>
 
 #include "ppo_tracking/ResetEpisode.h"
@@ -63,8 +65,18 @@ PlayedEpisode EpisodeClient::play(const EpisodeSpec& spec) {
   reset(plant_reset_, spec);  // the plant publishes step 0 before it answers
 
   std::unique_lock<std::mutex> lock(mutex_);
-  const auto timeout = std::chrono::duration<double>(episode_timeout_.toSec());
-  if (!episode_ended_.wait_for(lock, timeout, [this] { return complete(); }))
+  // In slices, so a shutdown (roslaunch ending the graph when a required
+  // node died) ends the wait at once.
+  const auto deadline =
+      std::chrono::steady_clock::now() + std::chrono::duration<double>(episode_timeout_.toSec());
+  bool completed = false;
+  while (!completed && ros::ok() && std::chrono::steady_clock::now() < deadline)
+    completed = episode_ended_.wait_for(lock, std::chrono::milliseconds(100),
+                                        [this] { return complete(); });
+  if (!completed && !ros::ok())
+    throw EpisodeError("episode " + std::to_string(spec.episode) +
+                       ": the node was shut down before it ended");
+  if (!completed)
     throw EpisodeError("episode " + std::to_string(spec.episode) + " did not end within " +
                        std::to_string(episode_timeout_.toSec()) + " s (" +
                        std::to_string(std::count(received_.begin(), received_.end(), true)) +

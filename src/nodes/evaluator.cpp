@@ -2,7 +2,10 @@
 
 #include <ros/console.h>
 
+#include <optional>
+
 #include "ppo_tracking/control/evaluation.hpp"
+#include "ppo_tracking/control/evaluation_progress.hpp"
 #include "ppo_tracking/io/atomic_file.hpp"
 
 namespace ppo_tracking::nodes {
@@ -22,13 +25,29 @@ EvaluatorNode::EvaluatorNode(ros::NodeHandle& handle, const ParameterReader& par
       client_(handle, ros::WallDuration(parameters.seconds("episode_timeout", 10.0))) {}
 
 int EvaluatorNode::run() {
+  // Without ~output nothing is kept, so nothing resumes.
+  std::optional<EvaluationProgress> progress;
+  if (!output_.empty())
+    progress.emplace(output_ + ".partial.csv",
+                     experiment_ + ", " + reference_set_ + " references " +
+                         std::to_string(first_reference_) + " .. " +
+                         std::to_string(first_reference_ + episodes_ - 1));
+  ResultRow row{"", {}, 1};
   try {
+    if (progress) {
+      row.rewards = progress->resume();
+      row.label = progress->controller();
+      if (!row.rewards.empty())
+        ROS_INFO("resuming from %s: %zu of %u episodes done", progress->path().c_str(),
+                 row.rewards.size(), episodes_);
+    }
     client_.waitForServices(start_timeout_);
-    ResultRow row{"", {}, 1};
-    for (std::uint32_t m = 0; m < episodes_ && ros::ok(); ++m) {
+    for (auto m = static_cast<std::uint32_t>(row.rewards.size()); m < episodes_; ++m) {
+      if (!ros::ok()) throw EpisodeError("the node was shut down");
       const EpisodeSpec spec{experiment_, reference_set_, first_reference_ + m, first_episode_ + m};
       const PlayedEpisode played = client_.play(spec);
       const double episodic_reward = episodicReward(played);
+      if (progress) progress->record(played.controller, episodic_reward);
       row.label = played.controller;
       row.rewards.push_back(episodic_reward);
       ROS_INFO("episode %u (%s reference %u, %s): episodic reward %.9g", spec.episode,
@@ -40,11 +59,18 @@ int EvaluatorNode::run() {
              statistics.mean, statistics.std);
     if (!output_.empty()) {
       writeFileAtomically(output_, resultTableJson(experiment_, {row}));
+      progress->remove();
       ROS_INFO("wrote %s", output_.c_str());
     }
     return 0;
   } catch (const std::exception& e) {
-    ROS_ERROR("evaluation stopped: %s", e.what());
+    const std::string kept =
+        progress && progress->episodes() > 0
+            ? "; the finished episodes are in " + progress->path() + ", a relaunch resumes there"
+            : "";
+    ROS_ERROR("FAILED: evaluation incomplete after %zu of %u episodes (%s)%s; no %s written",
+              row.rewards.size(), episodes_, e.what(), kept.c_str(),
+              output_.empty() ? "results file" : output_.c_str());
     return 1;
   }
 }

@@ -10,7 +10,18 @@ InputStatistics::InputStatistics(ros::NodeHandle& private_handle)
 void InputStatistics::reject(const std::string& reason, const std::string& subject,
                              const std::string& detail) {
   ++rejections_[reason];
-  ROS_WARN("rejected %s: %s (%s)", subject.c_str(), reason.c_str(), detail.c_str());
+  Throttle& throttle = throttles_[reason];
+  const ros::WallTime now = ros::WallTime::now();
+  if (!throttle.last_warning.isZero() && now - throttle.last_warning < ros::WallDuration(1.0)) {
+    ++throttle.unlogged;
+    return;
+  }
+  const std::string unlogged = throttle.unlogged == 0 ? ""
+                                                      : "; " + std::to_string(throttle.unlogged) +
+                                                            " more since the last warning";
+  ROS_WARN("rejected %s: %s (%s%s)", subject.c_str(), reason.c_str(), detail.c_str(),
+           unlogged.c_str());
+  throttle = {now, 0};
 }
 
 bool InputStatistics::serve(GetStatistics::Request&, GetStatistics::Response& response) {

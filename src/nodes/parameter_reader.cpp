@@ -57,6 +57,16 @@ int ParameterReader::integer(const std::string& name, int min, int max, int fall
   return handle_.hasParam(name) ? integer(name, min, max) : fallback;
 }
 
+double ParameterReader::number(const std::string& name, double min, double max,
+                               double fallback) const {
+  double value = fallback;
+  read(name, value, "a number");
+  if (!std::isfinite(value) || value < min || value > max)
+    fail(name, std::to_string(value) + " is outside [" + std::to_string(min) + ", " +
+                   std::to_string(max) + "]");
+  return value;
+}
+
 double ParameterReader::seconds(const std::string& name, double fallback) const {
   double value = fallback;
   read(name, value, "a number");

@@ -29,7 +29,7 @@ PiGains loadOrFitGains(const ParameterReader& parameters, const Experiment& expe
     ROS_INFO("wrote %s", path.c_str());
   }
   try {
-    return loadPiGains(path);
+    return loadPiGains(path, experiment.name());
   } catch (const std::exception& e) {
     parameters.fail("gains_file", e.what());
   }
@@ -60,13 +60,17 @@ Controller& PiControllerNode::controllerForEpisode() {
 bool PiControllerNode::setGains(SetPiGains::Request& request, SetPiGains::Response& response) {
   InputStatistics& statistics = loop_.statistics();
   statistics.received();
-  const bool valid = std::isfinite(request.proportional) && std::isfinite(request.integral);
+  const bool valid = std::isfinite(request.proportional) && std::isfinite(request.integral) &&
+                     std::abs(request.proportional) <= kMaxPiGain &&
+                     std::abs(request.integral) <= kMaxPiGain;
   const std::string gains = "K_P = " + std::to_string(request.proportional) +
                             ", K_I = " + std::to_string(request.integral);
   if (!valid) {
-    statistics.reject("invalid gains", "SetPiGains", gains + ": both must be finite");
+    statistics.reject("invalid gains", "SetPiGains",
+                      gains + ": both must be finite, within +-" + std::to_string(kMaxPiGain));
     response.ok = false;
-    response.message = "invalid gains " + gains + ": both must be finite";
+    response.message =
+        "invalid gains " + gains + ": both must be finite, within +-" + std::to_string(kMaxPiGain);
     return true;
   }
   gains_ = {request.proportional, request.integral};

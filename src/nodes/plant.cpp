@@ -5,6 +5,7 @@
 #include <rosgraph_msgs/Clock.h>
 
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 #include "ppo_tracking/ShaftSpeeds.h"
@@ -32,6 +33,7 @@ PlantNode::PlantNode(ros::NodeHandle& handle, ros::NodeHandle& private_handle,
       expected_subscribers_(parameters.integer("expected_subscribers", 1, 100, 2)),
       peer_timeout_(parameters.seconds("peer_timeout", 30.0)),
       step_timeout_(parameters.seconds("step_timeout", 1.0)),
+      max_capacity_torque_(parameters.number("max_capacity_torque", 0.0, 1e7, 1e4)),
       statistics_(private_handle),
       speeds_(handle.advertise<ShaftSpeeds>("shaft_speeds", 100)),
       torque_(handle.subscribe("clutch_torque", 100, &PlantNode::onTorque, this,
@@ -81,9 +83,14 @@ std::optional<PlantNode::Rejection> PlantNode::check(const ClutchTorque& torque)
   if (environment_->finished())
     return Rejection{"episode finished", "step " + std::to_string(step) + " ends the episode"};
   if (torque_of_step_) return Rejection{"duplicate step", "a torque for this step was received"};
-  const std::string value = "T_cap = " + std::to_string(torque.capacity_torque);
+  char value[96];
+  std::snprintf(value, sizeof value, "T_cap = %g Nm", torque.capacity_torque);
   if (!std::isfinite(torque.capacity_torque)) return Rejection{"non-finite capacity torque", value};
   if (torque.capacity_torque < 0.0) return Rejection{"negative capacity torque", value};
+  if (torque.capacity_torque > max_capacity_torque_)
+    return Rejection{"capacity torque above the maximum",
+                     std::string(value) + " > ~max_capacity_torque = " +
+                         std::to_string(max_capacity_torque_) + " Nm"};
   return std::nullopt;
 }
 

@@ -96,6 +96,10 @@ bool PpoPolicyNode::queue(const std::string& subject,
                       e.what());
     message = e.what();
     return false;
+  } catch (const std::exception& e) {  // no exception escapes the service handler
+    statistics.reject("invalid weights", subject, e.what());
+    message = subject + ": " + e.what();
+    return false;
   }
   message = subject + ": " + layout_.name() + (exploring ? " sampling" : " acting with its mean") +
             " from the next episode on";

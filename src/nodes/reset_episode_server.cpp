@@ -1,8 +1,25 @@
 #include "ppo_tracking/nodes/reset_episode_server.hpp"
 
+#include <algorithm>
+#include <cctype>
+
 #include "ppo_tracking/io/config_section.hpp"
 
 namespace ppo_tracking::nodes {
+
+namespace {
+
+// A request names a file of <config_dir>/experiments/ by its stem, never a
+// path: a client must not make the node read any YAML file it can reach.
+bool isExperimentName(const std::string& name) {
+  return !name.empty() && name.front() != '.' &&
+         std::all_of(
+             name.begin(), name.end(),
+             [](unsigned char c) { return std::isalnum(c) || c == '_' || c == '-' || c == '.'; }) &&
+         (name.size() < 5 || name.compare(name.size() - 5, 5, ".yaml") != 0);
+}
+
+}  // namespace
 
 ResetEpisodeServer::ResetEpisodeServer(ros::NodeHandle& private_handle,
                                        const ParameterReader& parameters,
@@ -21,23 +38,26 @@ ResetEpisodeServer::ResetEpisodeServer(ros::NodeHandle& private_handle,
 
 EpisodeRequest ResetEpisodeServer::resolve(const ResetEpisode::Request& request) {
   const std::string name = request.experiment.empty() ? default_experiment_ : request.experiment;
+  if (!request.experiment.empty() && !isExperimentName(name))
+    throw ResetRefused("unknown experiment",
+                       "'" + name + "' is no experiment name: a request names a file of " +
+                           experiments_.folder() + " by its stem (smooth, offsets, ...)");
   const Experiment* experiment = nullptr;
   try {
     experiment = &experiments_.get(name);
   } catch (const std::invalid_argument& e) {
     throw ResetRefused("unknown experiment", e.what());
-  } catch (const ConfigError& e) {
+  } catch (const std::exception& e) {  // ConfigError, or the CSV of a csv experiment
     throw ResetRefused("invalid experiment", e.what());
   }
-  if (request.episode <= episode_)
-    throw ResetRefused("episode not increasing", "episode " + std::to_string(request.episode) +
-                                                     " is not after the current episode " +
-                                                     std::to_string(episode_));
+  if (request.episode == episode_)
+    throw ResetRefused("episode not new",
+                       "episode " + std::to_string(request.episode) + " is the current episode");
   try {
     return {*experiment,
             referenceOfSet(*experiment, request.reference_set, request.reference_index),
             request.episode};
-  } catch (const std::invalid_argument& e) {
+  } catch (const std::exception& e) {
     throw ResetRefused("invalid reference", e.what());
   }
 }
@@ -63,6 +83,11 @@ bool ResetEpisodeServer::serve(ResetEpisode::Request& request, ResetEpisode::Res
                        e.what());
     response.ok = false;
     response.message = e.what();
+  } catch (const std::exception& e) {  // no exception escapes the handler
+    statistics_.reject("internal error",
+                       "ResetEpisode (episode " + std::to_string(request.episode) + ")", e.what());
+    response.ok = false;
+    response.message = std::string("internal error: ") + e.what();
   }
   return true;
 }

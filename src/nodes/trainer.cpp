@@ -3,6 +3,7 @@
 #include <ros/console.h>
 
 #include <cmath>
+#include <filesystem>
 #include <stdexcept>
 
 #include "ppo_tracking/SetPolicy.h"
@@ -77,7 +78,12 @@ int TrainerNode::run() {
     ROS_INFO("wrote %s", files.directory.c_str());
     return 0;
   } catch (const std::exception& e) {
-    ROS_ERROR("training stopped: %s", e.what());
+    const RunFiles files(
+        runDirectory(options_.results_dir, job_.experiment, job_.argument, job_.run));
+    const std::string resume = std::filesystem::exists(files.checkpoint())
+                                   ? "a relaunch resumes from " + files.checkpoint()
+                                   : "no checkpoint yet: a relaunch starts the run afresh";
+    ROS_ERROR("FAILED: training stopped: %s; %s", e.what(), resume.c_str());
     return 1;
   }
 }
@@ -102,7 +108,9 @@ void TrainerNode::trainEpisode(TrainingRun& run) {
   if (played.transitions.empty())
     throw EpisodeError("episode " + std::to_string(episode_) + " has no transitions");
   const auto dimension = static_cast<std::size_t>(run.layout().dimension());
-  for (const Transition& transition : played.transitions) {
+  // Every transition is checked before the first goes into the run: a
+  // refused episode leaves the run as it was (trainRun keeps it on failure).
+  for (const Transition& transition : played.transitions)
     if (!transition.exploring || transition.policy_version != version ||
         transition.argument.size() != dimension || transition.next_argument.size() != dimension)
       throw EpisodeError("episode " + std::to_string(episode_) + " step " +
@@ -112,6 +120,7 @@ void TrainerNode::trainEpisode(TrainingRun& run) {
                          std::to_string(transition.argument.size()) +
                          " values, expected exploring version " + std::to_string(version) +
                          " and " + std::to_string(dimension));
+  for (const Transition& transition : played.transitions) {
     argument_ = Eigen::Map<const Eigen::VectorXf>(transition.argument.data(), dimension);
     next_argument_ = Eigen::Map<const Eigen::VectorXf>(transition.next_argument.data(), dimension);
     run.addTransition(argument_, transition.action, static_cast<float>(transition.reward),

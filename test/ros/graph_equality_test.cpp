@@ -34,8 +34,9 @@ std::unique_ptr<Controller> headlessController(const ParameterReader& parameters
   const DriveTrainParameters& plant = experiment.plant().drive_train;
   const std::string controller = parameters.choice("controller", {"pi", "oracle", "policy"}, "pi");
   if (controller == "pi")
-    return std::make_unique<PiController>(loadPiGains(parameters.text("gains_file")),
-                                          plant.input_torque, plant.time_step);
+    return std::make_unique<PiController>(
+        loadPiGains(parameters.text("gains_file"), experiment.name()), plant.input_torque,
+        plant.time_step);
   if (controller == "oracle")
     return std::make_unique<PreviewOracle>(plant, experiment.config().lag,
                                            experiment.config().reward_beta,

@@ -152,6 +152,58 @@ TEST_F(PlantRejection, ResetWithUnknownExperiment) {
   expectValidStep(0, 20.0);
 }
 
+TEST_F(PlantRejection, CapacityTorqueAboveTheMaximum) {
+  const nodes::ParameterReader plant(ros::NodeHandle("/plant"));
+  const double maximum = plant.number("max_capacity_torque", 0.0, 1e7, 0.0);
+  EXPECT_GT(maximum, 1000.0);
+  expectRejected(episode_, 0, 1e308, "capacity torque above the maximum");
+  expectRejected(episode_, 0, maximum * 1.001, "capacity torque above the maximum");
+  expectNoStepAfter(0);
+  expectValidStep(0, maximum);  // the maximum itself is valid
+}
+
+TEST_F(PlantRejection, ResetTakesExperimentNamesNotPaths) {
+  const std::string config_dir = nodes::ParameterReader(ros::NodeHandle("~")).configDir();
+  for (const std::string& path :
+       {config_dir + "/experiments/smooth.yaml", std::string("../experiments/smooth"),
+        std::string("smooth.yaml"), std::string("/etc/hostname")}) {
+    const std::uint64_t before =
+        test::rejections(test::statistics(kStatistics), "unknown experiment");
+    std::string message;
+    EXPECT_FALSE(reset(path, episode_ + 1, message)) << path;
+    EXPECT_NE(message.find("no experiment name"), std::string::npos) << message;
+    EXPECT_EQ(test::rejections(test::statistics(kStatistics), "unknown experiment"), before + 1);
+  }
+  expectValidStep(0, 20.0);
+}
+
+TEST_F(PlantRejection, CsvExperimentErrorIsACountedRefusal) {
+  const std::uint64_t before =
+      test::rejections(test::statistics(kStatistics), "invalid experiment");
+  std::string message;
+  EXPECT_FALSE(reset("bad_csv", episode_ + 1, message));
+  EXPECT_NE(message.find("spans less than one time step"), std::string::npos) << message;
+  EXPECT_EQ(test::rejections(test::statistics(kStatistics), "invalid experiment"), before + 1);
+  expectValidStep(0, 20.0);
+}
+
+// Any index but the current one starts an episode: a bogus one disables no
+// later reset, and a relaunched driver may start again at 1.
+TEST_F(PlantRejection, StrayEpisodeIndexDisablesNoLaterReset) {
+  std::string message;
+  const std::uint64_t before = test::rejections(test::statistics(kStatistics), "episode not new");
+  EXPECT_FALSE(reset("", episode_, message));
+  EXPECT_EQ(test::rejections(test::statistics(kStatistics), "episode not new"), before + 1);
+  ASSERT_TRUE(reset("", std::numeric_limits<std::uint32_t>::max(), message)) << message;
+  episode_ = 100000;  // below the stray index; the next test case's is lower still
+  ASSERT_TRUE(reset("", episode_, message)) << message;
+  ASSERT_TRUE(speeds_->waitFor(episode_, 0, kTimeout));
+  headless_->reset(
+      Experiment::load(nodes::ParameterReader(ros::NodeHandle("~")).configDir(), "smooth")
+          .testReferences()[0]);
+  expectValidStep(0, 20.0);
+}
+
 }  // namespace
 }  // namespace ppo_tracking
 

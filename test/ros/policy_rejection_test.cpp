@@ -7,9 +7,13 @@
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 
+#include <cmath>
+#include <limits>
 #include <memory>
 #include <optional>
+#include <string>
 
+#include "../unit/ppo/hostile_weights.hpp"
 #include "../unit/temporary_directory.hpp"
 #include "graph_probe.hpp"
 #include "ppo_tracking/ClutchTorque.h"
@@ -17,6 +21,7 @@
 #include "ppo_tracking/SetPolicy.h"
 #include "ppo_tracking/ShaftSpeeds.h"
 #include "ppo_tracking/Transition.h"
+#include "ppo_tracking/io/atomic_file.hpp"
 #include "ppo_tracking/nodes/parameter_reader.hpp"
 #include "ppo_tracking/nodes/peer_connections.hpp"
 #include "ppo_tracking/nodes/policy_messages.hpp"
@@ -206,12 +211,70 @@ TEST_F(PolicyRejection, RefusesWeightsOfAnotherLayoutAndKeepsItsOwn) {
 
 TEST_F(PolicyRejection, WrongHorizonLength) {
   const std::uint64_t before = count("wrong horizon length");
+  const std::uint64_t timeouts = test::statistics(kStatistics).timeouts;
   send(0, 1);
   EXPECT_TRUE(test::waitForRejections(kStatistics, "wrong horizon length", before + 1));
   expectNoTorque(0);
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(kTimeout);
+  while (test::statistics(kStatistics).timeouts == timeouts && ros::WallTime::now() < deadline)
+    ros::WallDuration(0.02).sleep();  // until the speeds of step 0 are dropped
   PolicyController headless = headlessPolicy();
+  send(0);
+  expectTorque(0, headless, false, 0);
+}
+
+TEST_F(PolicyRejection, NonFiniteInputReachesNoPolicy) {
+  PolicyController headless = headlessPolicy();
+  send(0);
+  expectTorque(0, headless, false, 0);
+  for (const double w_in : {std::numeric_limits<double>::quiet_NaN(), 1e308}) {
+    const std::string reason = std::isnan(w_in) ? "non-finite input" : "input out of range";
+    const std::uint64_t before = count(reason);
+    ShaftSpeeds speeds;
+    speeds.episode = episode_;
+    speeds.step = 1;
+    speeds.w_in = w_in;
+    speeds.w_out = kSteps[1].w_out;
+    speeds.lagged_torque = kSteps[1].lagged_torque;
+    speeds_.publish(speeds);
+    EXPECT_TRUE(test::waitForRejections(kStatistics, reason, before + 1)) << reason;
+  }
+  send(1);
+  expectTorque(1, headless, false, 0);  // never sampled_action = nan
+  EXPECT_EQ(torques_->count(episode_, 1), 1u);
+}
+
+TEST_F(PolicyRejection, StrayEpisodeIndexDisablesNoLaterEpisode) {
+  const std::uint32_t real = episode_;
+  episode_ = std::numeric_limits<std::uint32_t>::max();
+  send(0);
+  ASSERT_TRUE(torques_->waitFor(episode_, 0, kTimeout));
+  episode_ = real;
+  PolicyController headless = headlessPolicy();
+  send(0);
+  expectTorque(0, headless, false, 0);
   send(1);
   expectTorque(1, headless, false, 0);
+}
+
+TEST_F(PolicyRejection, RefusesNonFiniteAndOversizedWeights) {
+  PolicyWeights weights = readWeightsFile(weightsFile("RPPO1"));
+  weights.actor.parameters()[3] = std::numeric_limits<float>::quiet_NaN();
+  writeFileAtomically(directory_->path("nan.weights"), encodeWeights(weights));
+  const std::uint64_t before = count("invalid weights");
+  const LoadPolicy::Response nan = test::loadPolicy(directory_->path("nan.weights"));
+  EXPECT_FALSE(nan.ok);
+  EXPECT_NE(nan.message.find("actor parameter 3 is nan"), std::string::npos) << nan.message;
+  PolicyUpdate wide;
+  const std::string content = test::wideLayerWeights(1000000000);
+  wide.weights.assign(content.begin(), content.end());
+  const SetPolicy::Response refused = setPolicy(wide);
+  EXPECT_FALSE(refused.ok);
+  EXPECT_NE(refused.message.find("wider than the limit"), std::string::npos) << refused.message;
+  EXPECT_EQ(count("invalid weights"), before + 2);
+  PolicyController headless = headlessPolicy();
+  send(0);
+  expectTorque(0, headless, false, 0);
 }
 
 TEST_F(PolicyRejection, SamplesFromTheTrainersStream) {

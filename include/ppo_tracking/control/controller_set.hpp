@@ -15,10 +15,12 @@ struct NamedController {
 };
 
 // The rows the evaluation tools compare, in this order: PI (when a gains
-// file is given), one preview oracle per horizon, then saved policies given
-// as "LABEL=WEIGHTS" or "WEIGHTS" (labelled by their argument layout).
+// file is given: "GAINS", fitted for `experiment`, or "EXPERIMENT=GAINS",
+// fitted for another one on purpose), one preview oracle per horizon, then
+// saved policies given as "LABEL=WEIGHTS" or "WEIGHTS" (labelled by their
+// argument layout).
 std::vector<NamedController> makeControllers(const Experiment& experiment,
-                                             const std::string& pi_gains_path,
+                                             const std::string& pi_gains,
                                              const std::vector<int>& oracle_horizons,
                                              const std::vector<std::string>& policies);
 

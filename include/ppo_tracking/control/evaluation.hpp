@@ -19,7 +19,8 @@ struct RewardStatistics {
 RewardStatistics rewardStatistics(const std::vector<double>& rewards);
 
 // Episodic reward of `controller` on each reference, on the experiment's
-// nominal plant or on a given environment.
+// nominal plant or on a given environment. Throws std::runtime_error for a
+// non-finite one instead of handing it to a results table.
 std::vector<double> scoreController(const Experiment& experiment, Controller& controller,
                                     const std::vector<Reference>& references);
 std::vector<double> scoreController(TrackingEnvironment& environment, Controller& controller,

@@ -55,9 +55,14 @@ class PiController : public Controller {
   PiLaw<double> law_;
 };
 
-// The gains file the fit writes and the PI node and evaluation load.
+// Largest |K_P|, |K_I| a gains file or SetPiGains may hold.
+constexpr double kMaxPiGain = 1e6;
+
+// The gains file the fit writes and the PI node and evaluation load. The
+// file names the experiment it was fitted for; loading it for another one
+// (or a file naming none) throws ConfigError.
 void writePiGains(const std::string& path, const std::string& experiment, const PiGains& gains,
                   double cost);
-PiGains loadPiGains(const std::string& path);
+PiGains loadPiGains(const std::string& path, const std::string& experiment);
 
 }  // namespace ppo_tracking

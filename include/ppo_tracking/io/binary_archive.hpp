@@ -77,11 +77,16 @@ class BinaryReader {
   std::vector<T> getVector(std::size_t max_count, const std::string& what) {
     const auto count = get<std::uint64_t>();
     if (count > max_count) fail(what + " holds " + std::to_string(count) + " values, too many");
+    if (count > remaining() / sizeof(T))
+      fail(what + " holds " + std::to_string(count) + " values, more than the payload's " +
+           std::to_string(remaining()) + " remaining bytes");
     std::vector<T> values(count);
     std::memcpy(values.data(), take(count * sizeof(T)), count * sizeof(T));
     return values;
   }
   void expectEnd();
+  // Bytes of the payload not read yet: a bound for any size the payload declares.
+  std::size_t remaining() const { return payload_.size() - offset_; }
 
   [[noreturn]] void fail(const std::string& what) const;
 

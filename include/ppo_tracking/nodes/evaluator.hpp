@@ -12,7 +12,12 @@ namespace ppo_tracking::nodes {
 
 // The episode driver: plays ~episodes episodes of a reference set through
 // the graph, logs each episodic reward (ROS_INFO) and writes the results
-// JSON of the headless evaluation (resultTableJson) to ~output.
+// JSON of the headless evaluation (resultTableJson) to ~output. After each
+// episode the finished ones are in <output>.partial.csv (EvaluationProgress);
+// when the graph fails (a node dies, an episode times out, a shutdown) the
+// node logs one "FAILED: evaluation incomplete" line, writes no ~output and
+// exits 1, and a relaunch of the same evaluation resumes from the partial
+// file.
 class EvaluatorNode {
  public:
   EvaluatorNode(ros::NodeHandle& handle, ros::NodeHandle& private_handle);

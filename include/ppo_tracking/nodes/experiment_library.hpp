@@ -18,6 +18,7 @@ class ExperimentLibrary {
   // Throws std::invalid_argument for an unknown experiment and ConfigError
   // for an invalid one.
   const Experiment& get(const std::string& name);
+  std::string folder() const { return config_dir_ + "/experiments/"; }
 
  private:
   std::string config_dir_;

@@ -2,6 +2,7 @@
 
 #include <ros/node_handle.h>
 #include <ros/service_server.h>
+#include <ros/time.h>
 
 #include <cstdint>
 #include <map>
@@ -12,8 +13,9 @@
 namespace ppo_tracking::nodes {
 
 // What a node received, rejected and did, served as ~get_statistics. Every
-// rejection is logged with ROS_WARN naming the message, the reason and the
-// offending detail.
+// rejection is counted; it is logged with ROS_WARN naming the message, the
+// reason and the offending detail at most once a second per reason (a bad
+// publisher at 100 Hz would flood the log), with how many went unlogged.
 class InputStatistics {
  public:
   // Advertises ~get_statistics on the node's private handle.
@@ -36,7 +38,13 @@ class InputStatistics {
   std::uint64_t steps_ = 0;
   std::uint64_t timeouts_ = 0;
   std::uint64_t missed_deadlines_ = 0;
+  struct Throttle {
+    ros::WallTime last_warning;
+    std::uint64_t unlogged = 0;
+  };
+
   std::map<std::string, std::uint64_t> rejections_;
+  std::map<std::string, Throttle> throttles_;
   ros::ServiceServer service_;
 };
 

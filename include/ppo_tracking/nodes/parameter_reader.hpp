@@ -27,6 +27,8 @@ class ParameterReader {
                      const std::string& fallback) const;
   int integer(const std::string& name, int min, int max) const;
   int integer(const std::string& name, int min, int max, int fallback) const;
+  // A finite number in [min, max].
+  double number(const std::string& name, double min, double max, double fallback) const;
   // A duration in seconds, > 0.
   double seconds(const std::string& name, double fallback) const;
   bool boolean(const std::string& name, bool fallback) const;

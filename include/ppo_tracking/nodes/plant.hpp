@@ -21,7 +21,9 @@ namespace ppo_tracking::nodes {
 // for exactly that (episode, step). Lock-step (default): advances once per
 // valid torque and publishes /clock. Real time (~realtime): advances on a
 // wall timer of period dT with the latest valid torque and counts missed
-// deadlines. Invalid torques are rejected, counted and never integrated.
+// deadlines. Invalid torques (non-finite, negative, above
+// ~max_capacity_torque, of another step) are rejected, counted and never
+// integrated.
 class PlantNode {
  public:
   PlantNode(ros::NodeHandle& handle, ros::NodeHandle& private_handle);
@@ -48,6 +50,7 @@ class PlantNode {
   const std::uint32_t expected_subscribers_;
   const ros::WallDuration peer_timeout_;
   const ros::WallDuration step_timeout_;
+  const double max_capacity_torque_;
   InputStatistics statistics_;
   std::optional<TrackingEnvironment> environment_;
   std::uint32_t episode_ = 0;

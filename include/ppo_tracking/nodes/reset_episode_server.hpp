@@ -36,10 +36,13 @@ struct EpisodeRequest {
 // Serves ~reset_episode for the plant and the reference node. Reads
 // ~experiment (the default of requests that name none) and ~config_dir,
 // resolves each request to an experiment and a reference and hands them to
-// `start`, which may still refuse by throwing ResetRefused. Episode indices
-// must increase, so messages of an older episode are recognisably stale.
-// Refusals are counted, logged and answered with ok = false; the node keeps
-// its current episode.
+// `start`, which may still refuse by throwing ResetRefused. A request names
+// an experiment of ~config_dir/experiments/ by its stem, never a path. The
+// new episode's index must differ from the current one (any other index: a
+// relaunched driver starts again at 1, and a bogus index disables nothing),
+// so messages of the previous episode are recognisably stale. Refusals and
+// any other error are counted, logged and answered with ok = false; the
+// node keeps its current episode.
 class ResetEpisodeServer {
  public:
   using Start = std::function<void(const EpisodeRequest&)>;

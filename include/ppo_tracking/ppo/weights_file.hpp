@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -54,6 +55,13 @@ class WeightsFileError : public std::runtime_error {
 //   network: i32 layers, per layer (i32 inputs, i32 outputs, i32 activation),
 //            u64 parameter count, f32 parameters (Mlp::parameters() order).
 constexpr std::uint32_t kWeightsFileVersion = 1;
+
+// Limits a file must keep before anything it declares is allocated (the
+// paper's networks are 64 wide, N <= 3): at most 64 layers of at most
+// kMaxLayerWidth units, whose parameters the file must actually hold, and a
+// horizon of at most kMaxHorizon. Every value must be finite.
+constexpr std::int32_t kMaxLayerWidth = 4096;
+constexpr std::int32_t kMaxHorizon = 10000;
 
 // Written atomically (temporary file, then rename). Throws std::runtime_error.
 void writeWeightsFile(const std::string& path, const PolicyWeights& weights);

@@ -51,4 +51,10 @@ void writeRunSummary(const std::string& path, const RunSummary& summary);
 std::string describeConfig(const std::string& plant_yaml, const std::string& experiment_yaml,
                            const PpoConfig& config);
 
+// The key paths ("ppo.actor_learning_rate", "training.seed") whose values
+// differ between two configs of describeConfig, or that only one holds;
+// comments and layout do not count. Throws YamlError for an unreadable one.
+std::vector<std::string> configDifferences(const std::string& old_config,
+                                           const std::string& new_config);
+
 }  // namespace ppo_tracking

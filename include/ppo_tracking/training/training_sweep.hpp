@@ -47,7 +47,8 @@ struct SweepProgress {
 // results exist) are skipped, interrupted runs resume from their last
 // checkpoint and end with the numbers of an uninterrupted run. Each run
 // writes its files under results_dir (see run_files.hpp). `report` is
-// called from the worker threads, one call at a time.
+// called from the worker threads, one call at a time. A job listed twice is
+// an error (std::invalid_argument) before anything runs.
 void runSweep(const std::vector<TrainingJob>& jobs, const SweepOptions& options,
               const std::function<void(const SweepProgress&)>& report);
 

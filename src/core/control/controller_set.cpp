@@ -7,15 +7,21 @@
 namespace ppo_tracking {
 
 std::vector<NamedController> makeControllers(const Experiment& experiment,
-                                             const std::string& pi_gains_path,
+                                             const std::string& pi_gains,
                                              const std::vector<int>& oracle_horizons,
                                              const std::vector<std::string>& policies) {
   const DriveTrainParameters& plant = experiment.plant().drive_train;
   std::vector<NamedController> controllers;
-  if (!pi_gains_path.empty())
+  if (!pi_gains.empty()) {
+    // "<experiment>=<path>" uses gains fitted for another experiment on purpose.
+    const auto equals = pi_gains.find('=');
+    const std::string fitted_for =
+        equals == std::string::npos ? experiment.name() : pi_gains.substr(0, equals);
+    const std::string path = equals == std::string::npos ? pi_gains : pi_gains.substr(equals + 1);
     controllers.push_back(
-        {"PI", std::make_unique<PiController>(loadPiGains(pi_gains_path), plant.input_torque,
+        {"PI", std::make_unique<PiController>(loadPiGains(path, fitted_for), plant.input_torque,
                                               plant.time_step)});
+  }
   for (const int horizon : oracle_horizons) {
     auto oracle = std::make_unique<PreviewOracle>(plant, experiment.config().lag,
                                                   experiment.config().reward_beta, horizon);

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <sstream>
+#include <stdexcept>
 
 #include "ppo_tracking/control/episode_runner.hpp"
 #include "ppo_tracking/io/json_writer.hpp"
@@ -31,8 +32,14 @@ std::vector<double> scoreController(TrackingEnvironment& environment, Controller
                                     const std::vector<Reference>& references) {
   std::vector<double> rewards;
   rewards.reserve(references.size());
-  for (const Reference& reference : references)
+  for (const Reference& reference : references) {
     rewards.push_back(episodicReward(environment, controller, reference));
+    if (!std::isfinite(rewards.back()))
+      throw std::runtime_error(controller.name() + " on reference " +
+                               std::to_string(rewards.size() - 1) + ": episodic reward " +
+                               std::to_string(rewards.back()) +
+                               " is not finite (a config value too large for the simulation)");
+  }
   return rewards;
 }
 

@@ -25,13 +25,23 @@ void writePiGains(const std::string& path, const std::string& experiment, const 
   writeFileAtomically(path, out.str());
 }
 
-PiGains loadPiGains(const std::string& path) {
+PiGains loadPiGains(const std::string& path, const std::string& experiment) {
   ConfigSection section = ConfigSection::fromFile(path, "pi_gains");
+  if (!section.has("experiment"))
+    section.fail("experiment",
+                 "missing: the file names no experiment (written before gains "
+                 "files did); fit it again with fit_pi_gains --experiment " +
+                     experiment);
+  const std::string fitted_for = section.text("experiment");
+  if (fitted_for != experiment)
+    section.fail("experiment",
+                 "the gains were fitted for '" + fitted_for + "', not for '" + experiment + "'");
   PiGains gains;
-  section.text("experiment");
-  // Any finite gains: the unconstrained fit may find a negative K_I.
-  gains.proportional = section.number("proportional", Range::any());
-  gains.integral = section.number("integral", Range::any());
+  // Any sign (the unconstrained fit may find a negative K_I), but bounded:
+  // the fitted gains are ~10-20, and 1e308 would give infinite torques.
+  const Range gain = Range::between(-kMaxPiGain, kMaxPiGain);
+  gains.proportional = section.number("proportional", gain);
+  gains.integral = section.number("integral", gain);
   section.number("mean_training_cost", Range::any());
   section.finish();
   return gains;

@@ -23,7 +23,7 @@ std::string describe(const Range& range) {
   if (std::isinf(range.max)) {
     out << (range.min_exclusive ? "> " : ">= ") << range.min;
   } else {
-    out << "in [" << range.min << ", " << range.max << "]";
+    out << "in " << (range.min_exclusive ? "(" : "[") << range.min << ", " << range.max << "]";
   }
   return out.str();
 }

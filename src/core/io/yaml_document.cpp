@@ -1,7 +1,8 @@
 #include "ppo_tracking/io/yaml_document.hpp"
 
-#include <fstream>
 #include <sstream>
+
+#include "ppo_tracking/io/atomic_file.hpp"
 
 namespace ppo_tracking {
 
@@ -178,11 +179,13 @@ YamlNode parseYaml(const std::string& text, const std::string& source) {
 }
 
 YamlNode loadYamlFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw YamlError(path + ": cannot open file");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return parseYaml(buffer.str(), path);
+  std::string text;
+  try {
+    text = readFile(path);  // says why: missing, a directory, ...
+  } catch (const std::runtime_error& error) {
+    throw YamlError(error.what());
+  }
+  return parseYaml(text, path);
 }
 
 }  // namespace ppo_tracking

@@ -1,5 +1,6 @@
 #include "ppo_tracking/ppo/weights_file.hpp"
 
+#include <cmath>
 #include <cstdint>
 
 #include "ppo_tracking/io/atomic_file.hpp"
@@ -35,13 +36,26 @@ Mlp<float> getNetwork(BinaryReader& in, const std::string& which) {
     if (l == 0) shape.sizes.push_back(inputs);
     if (inputs != shape.sizes.back() || outputs < 1 || !isActivation(activation))
       in.fail(which + " layer " + std::to_string(l) + " is inconsistent");
+    if (inputs > kMaxLayerWidth || outputs > kMaxLayerWidth)
+      in.fail(which + " layer " + std::to_string(l) + " is " + std::to_string(inputs) + " x " +
+              std::to_string(outputs) + ", wider than the limit of " +
+              std::to_string(kMaxLayerWidth));
     shape.sizes.push_back(outputs);
     shape.activations.push_back(static_cast<Activation>(activation));
   }
   if (shape.inputs() < 1) in.fail(which + " has no inputs");
+  // The parameters must be in the file before they are allocated.
+  const auto parameters = static_cast<std::size_t>(shape.parameterCount());
+  if (parameters > in.remaining() / sizeof(float))
+    in.fail(which + " of shape " + shape.describe() + " has " + std::to_string(parameters) +
+            " parameters, more than the " + std::to_string(in.remaining()) + " bytes left hold");
   Mlp<float> network(shape);
   in.getArray(network.parameters().data(), network.parameters().size(),
               which + " of shape " + shape.describe());
+  const Eigen::VectorXf& values = network.parameters();
+  for (Eigen::Index i = 0; i < values.size(); ++i)
+    if (!std::isfinite(values[i]))
+      in.fail(which + " parameter " + std::to_string(i) + " is " + std::to_string(values[i]));
   return network;
 }
 
@@ -94,11 +108,18 @@ PolicyWeights parseWeights(const std::string& content, const std::string& source
     in.fail("unknown argument kind " + std::to_string(kind));
   const std::int32_t horizon = in.get<std::int32_t>();
   if (horizon < 0) in.fail("negative horizon");
+  if (horizon > kMaxHorizon)
+    in.fail("horizon " + std::to_string(horizon) + " above the limit of " +
+            std::to_string(kMaxHorizon));
   ArgumentCentring centring;
   centring.input_speed = in.get<double>();
   centring.output_speed = in.get<double>();
+  if (!std::isfinite(centring.input_speed) || !std::isfinite(centring.output_speed))
+    in.fail("centring (" + std::to_string(centring.input_speed) + ", " +
+            std::to_string(centring.output_speed) + ") is not finite");
   Mlp<float> actor = getNetwork(in, "actor");
   const float log_std = in.get<float>();
+  if (!std::isfinite(log_std)) in.fail("log_std is " + std::to_string(log_std));
   Mlp<float> critic = getNetwork(in, "critic");
   in.expectEnd();
   if (actor.shape().inputs() != critic.shape().inputs())

@@ -1,6 +1,7 @@
 #include "ppo_tracking/training/ppo_config.hpp"
 
 #include "ppo_tracking/io/config_section.hpp"
+#include "ppo_tracking/ppo/weights_file.hpp"
 
 namespace ppo_tracking {
 
@@ -10,21 +11,23 @@ PpoConfig loadPpoConfig(const std::string& path) {
 
   ConfigSection ppo = root.section("ppo");
   PpoHyperParameters& a = c.agent;
-  a.actor_hidden_sizes = ppo.integers("actor_hidden_sizes", 1, 100000);
-  a.critic_hidden_sizes = ppo.integers("critic_hidden_sizes", 1, 100000);
-  a.actor_learning_rate = ppo.number("actor_learning_rate", Range::positive());
-  a.critic_learning_rate = ppo.number("critic_learning_rate", Range::positive());
+  // Widths a weights file may hold; learning rates above 1 only diverge.
+  a.actor_hidden_sizes = ppo.integers("actor_hidden_sizes", 1, kMaxLayerWidth);
+  a.critic_hidden_sizes = ppo.integers("critic_hidden_sizes", 1, kMaxLayerWidth);
+  const Range learning_rate{0.0, 1.0, /*min_exclusive=*/true};
+  a.actor_learning_rate = ppo.number("actor_learning_rate", learning_rate);
+  a.critic_learning_rate = ppo.number("critic_learning_rate", learning_rate);
   a.batch_size = static_cast<int>(ppo.integer("batch_size", 1, 1000000));
   a.replay_buffer_size =
       static_cast<int>(ppo.integer("replay_buffer_size", a.batch_size, 100000000));
-  a.initial_std = ppo.number("initial_std", Range::positive());
+  a.initial_std = ppo.number("initial_std", Range{0.0, 1e4, true});
   a.clip = ppo.number("clip", Range::between(0.0, 1.0));
   a.target_smoothing = ppo.number("target_smoothing", Range::between(0.0, 1.0));
   a.target_update_period = static_cast<int>(ppo.integer("target_update_period", 1, 1000000));
-  a.entropy_coefficient = ppo.number("entropy_coefficient", Range::nonNegative());
+  a.entropy_coefficient = ppo.number("entropy_coefficient", Range::between(0.0, 1e4));
   a.discount = ppo.number("discount", Range::between(0.0, 1.0));
   a.gae_lambda = ppo.number("gae_lambda", Range::between(0.0, 1.0));
-  a.actor_output_bias = ppo.number("actor_output_bias", Range::any());
+  a.actor_output_bias = ppo.number("actor_output_bias", Range::between(-1e4, 1e4));
   ppo.finish();
 
   ConfigSection training = root.section("training");

@@ -3,11 +3,13 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <sstream>
 
 #include "ppo_tracking/control/evaluation.hpp"
 #include "ppo_tracking/io/atomic_file.hpp"
 #include "ppo_tracking/io/json_writer.hpp"
+#include "ppo_tracking/io/yaml_document.hpp"
 
 namespace ppo_tracking {
 
@@ -106,6 +108,50 @@ std::string describeConfig(const std::string& plant_yaml, const std::string& exp
       << "  checkpoint_period: " << t.checkpoint_period << "\n"
       << "  progress_period: " << t.progress_period << "\n";
   return out.str();
+}
+
+namespace {
+
+// Every scalar and sequence of a document by its key path ("ppo.clip").
+void flatten(const YamlNode& node, const std::string& path,
+             std::map<std::string, std::string>& values) {
+  switch (node.kind()) {
+    case YamlNode::Kind::Scalar:
+      values[path] = node.scalar();
+      break;
+    case YamlNode::Kind::Sequence: {
+      std::string items;
+      for (const YamlNode& item : node.items()) {
+        std::map<std::string, std::string> flat;
+        flatten(item, "", flat);
+        for (const auto& [key, value] : flat) items += key + "=" + value + ";";
+      }
+      values[path] = items;
+      break;
+    }
+    case YamlNode::Kind::Mapping:
+      for (const auto& [key, value] : node.entries())
+        flatten(value, path.empty() ? key : path + "." + key, values);
+      break;
+  }
+}
+
+}  // namespace
+
+std::vector<std::string> configDifferences(const std::string& old_config,
+                                           const std::string& new_config) {
+  std::map<std::string, std::string> old_values;
+  std::map<std::string, std::string> new_values;
+  flatten(parseYaml(old_config, "the run's config.yaml"), "", old_values);
+  flatten(parseYaml(new_config, "the new config"), "", new_values);
+  std::vector<std::string> keys;
+  for (const auto& [key, value] : old_values) {
+    const auto found = new_values.find(key);
+    if (found == new_values.end() || found->second != value) keys.push_back(key);
+  }
+  for (const auto& [key, value] : new_values)
+    if (old_values.count(key) == 0) keys.push_back(key);
+  return keys;
 }
 
 }  // namespace ppo_tracking

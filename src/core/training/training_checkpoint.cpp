@@ -39,10 +39,14 @@ void TrainingRun::loadCheckpoint(const std::string& path) {
   const auto run = in.get<std::int32_t>();
   if (kind != static_cast<std::int32_t>(layout_.kind()) || horizon != layout_.horizon() ||
       run != run_)
-    in.fail("it belongs to " + ArgumentLayout(static_cast<ArgumentKind>(kind), horizon).name() +
-            " run " + std::to_string(run) + ", not " + layout_.name() + " run " +
-            std::to_string(run_));
-  episodes_done_ = in.get<std::int32_t>();
+    in.fail("it belongs to argument kind " + std::to_string(kind) + " horizon " +
+            std::to_string(horizon) + " run " + std::to_string(run) + ", not " + layout_.name() +
+            " run " + std::to_string(run_));
+  const auto episodes_done = in.get<std::int32_t>();
+  if (episodes_done < 0 || episodes_done > config_.training.episodes)
+    in.fail(std::to_string(episodes_done) + " episodes done, outside [0, " +
+            std::to_string(config_.training.episodes) + "]");
+  episodes_done_ = episodes_done;
   random_ = Random::fromState(in.get<Random::State>());
   agent_.loadState(in);
   buffer_.loadState(in);

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <mutex>
+#include <set>
 #include <stdexcept>
 #include <thread>
 
@@ -41,6 +42,50 @@ EpisodePlayer headlessPlayer() {
           [](const TrainingRun& run) { return run.testRewards(); }};
 }
 
+namespace {
+
+void requireSameConfig(const RunFiles& files, const std::string& config) {
+  if (!std::filesystem::exists(files.config())) return;
+  const std::vector<std::string> differences = configDifferences(readFile(files.config()), config);
+  if (differences.empty()) return;
+  std::string keys;
+  for (const std::string& key : differences) keys += (keys.empty() ? "" : ", ") + key;
+  throw std::runtime_error(files.directory + ": cannot resume with another config (" + keys +
+                           " differ from its config.yaml); restore the run's config or train "
+                           "into another results folder");
+}
+
+std::string firstNonFinite(const Eigen::VectorXf& values, const std::string& what) {
+  for (Eigen::Index i = 0; i < values.size(); ++i)
+    if (!std::isfinite(values[i]))
+      return what + " parameter " + std::to_string(i) + " is " + std::to_string(values[i]);
+  return "";
+}
+
+// A diverged run (a learning rate too large, say) stops with a named error
+// instead of writing NaN weights and rewards.
+void requireFinite(const TrainingRun& run) {
+  const CurvePoint& point = run.curve().back();
+  std::string what;
+  if (!std::isfinite(point.training_reward))
+    what = "training reward " + std::to_string(point.training_reward);
+  else if (!std::isnan(point.evaluation_reward) && !std::isfinite(point.evaluation_reward))
+    what = "evaluation reward " + std::to_string(point.evaluation_reward);
+  if (what.empty()) {
+    const PolicyWeights weights = run.currentWeights();
+    what = firstNonFinite(weights.actor.parameters(), "actor");
+    if (what.empty() && !std::isfinite(weights.log_std))
+      what = "log_std " + std::to_string(weights.log_std);
+    if (what.empty()) what = firstNonFinite(weights.critic.parameters(), "critic");
+  }
+  if (!what.empty())
+    throw std::runtime_error("training diverged in episode " + std::to_string(point.episode) +
+                             ": " + what +
+                             " (learning rates too large?); the last checkpoint is kept");
+}
+
+}  // namespace
+
 void trainRun(const TrainingJob& job, const SweepOptions& options,
               const std::function<void(int, const TrainingRun&)>& after_episode,
               const EpisodePlayer& player) {
@@ -48,23 +93,42 @@ void trainRun(const TrainingJob& job, const SweepOptions& options,
   const ArgumentLayout layout =
       ArgumentLayout::parse(job.argument, experiment.plant().operating_point);
   const RunFiles files(runDirectory(options.results_dir, job.experiment, layout.name(), job.run));
-  if (files.finished()) return;
+  if (std::filesystem::is_directory(files.directory)) removeTemporaries(files.directory);
+  if (files.finished()) {
+    std::filesystem::remove(files.checkpoint());  // left by a kill before the final remove
+    return;
+  }
 
   const auto start = std::chrono::steady_clock::now();
   TrainingRun run(experiment, layout, options.config, job.run);
-  if (std::filesystem::exists(files.checkpoint())) run.loadCheckpoint(files.checkpoint());
-  writeFileAtomically(files.config(), describeConfig(readFile(options.config_dir + "/plant.yaml"),
-                                                     readFile(options.config_dir + "/experiments/" +
-                                                              job.experiment + ".yaml"),
-                                                     options.config));
+  const std::string config = describeConfig(
+      readFile(options.config_dir + "/plant.yaml"),
+      readFile(options.config_dir + "/experiments/" + job.experiment + ".yaml"), options.config);
+  if (std::filesystem::exists(files.checkpoint())) {
+    requireSameConfig(files, config);
+    run.loadCheckpoint(files.checkpoint());
+  }
+  writeFileAtomically(files.config(), config);
   const TrainingProtocol& protocol = options.config.training;
+  int checkpointed = run.episodesDone();
+  const auto checkpoint = [&] {
+    run.saveCheckpoint(files.checkpoint());
+    writeCurve(files.curve(), run.curve());
+    checkpointed = run.episodesDone();
+  };
   while (!run.trainingDone()) {
-    player.train_episode(run);
-    const int episode = run.episodesDone();
-    if (episode % protocol.checkpoint_period == 0 && !run.trainingDone()) {
-      run.saveCheckpoint(files.checkpoint());
-      writeCurve(files.curve(), run.curve());
+    try {
+      player.train_episode(run);
+    } catch (...) {
+      // A failed episode (a node of the graph died) leaves the run as the
+      // previous one did, unless only its evaluation failed: keep every
+      // finished episode for the resume.
+      if (run.episodesDone() > checkpointed && !run.evaluationDue()) checkpoint();
+      throw;
     }
+    requireFinite(run);  // before a checkpoint: the last one saved stays the last good one
+    const int episode = run.episodesDone();
+    if (episode % protocol.checkpoint_period == 0 && !run.trainingDone()) checkpoint();
     after_episode(episode, run);
   }
 
@@ -88,6 +152,14 @@ void trainRun(const TrainingJob& job, const SweepOptions& options,
 
 void runSweep(const std::vector<TrainingJob>& jobs, const SweepOptions& options,
               const std::function<void(const SweepProgress&)>& report) {
+  // Two workers on one run folder would train it twice and remove each
+  // other's temporaries.
+  std::set<std::string> folders;
+  for (const TrainingJob& job : jobs)
+    if (!folders.insert(runDirectory(options.results_dir, job.experiment, job.argument, job.run))
+             .second)
+      throw std::invalid_argument(job.experiment + " " + job.argument + " run " +
+                                  std::to_string(job.run) + " is listed twice");
   using Clock = std::chrono::steady_clock;
   const auto seconds_since = [](Clock::time_point t) {
     return std::chrono::duration<double>(Clock::now() - t).count();

@@ -9,6 +9,7 @@
 #include "ppo_tracking/control/pi_controller.hpp"
 #include "ppo_tracking/control/pi_gain_fit.hpp"
 #include "ppo_tracking/experiment.hpp"
+#include "ppo_tracking/io/atomic_file.hpp"
 #include "ppo_tracking/io/config_section.hpp"
 
 namespace ppo_tracking {
@@ -76,7 +77,7 @@ TEST(Config, PlantErrorsNameFileLineAndKey) {
   expectPlantError("  input_inertia: 0.209 ", "  input_inertia: heavy ",
                    "edited.yaml:4: plant.input_inertia: expected a finite number, got 'heavy'");
   expectPlantError("  input_inertia: 0.209 ", "  input_inertia: -1 ",
-                   "plant.input_inertia: value -1 out of range, must be > 0");
+                   "plant.input_inertia: value -1 out of range, must be in (0, 1e+06]");
   expectPlantError("  time_step: 0.01", "  time_step: 0", "plant.time_step: value 0 out of range");
   expectPlantError("  output_damping: 2.0", "  output_damping: nan", "expected a finite number");
   expectPlantError("  transmission_ratio: 10.02   # theta\n", "",
@@ -132,14 +133,59 @@ TEST(Config, MissingOrEmptyFileIsAnError) {
 TEST(Config, PiGainsRoundTripAndValidate) {
   TemporaryDirectory dir;
   writePiGains(dir.path("gains.yaml"), "smooth", {20.88, 11.08}, 0.07);
-  const PiGains gains = loadPiGains(dir.path("gains.yaml"));
+  const PiGains gains = loadPiGains(dir.path("gains.yaml"), "smooth");
   EXPECT_EQ(gains.proportional, 20.88);
   EXPECT_EQ(gains.integral, 11.08);
   const std::string bad =
       dir.write("bad.yaml",
                 "pi_gains:\n  experiment: smooth\n  proportional: fast\n  integral: 1\n"
                 "  mean_training_cost: 0\n");
-  EXPECT_THROW(loadPiGains(bad), ConfigError);
+  EXPECT_THROW(loadPiGains(bad, "smooth"), ConfigError);
+}
+
+std::string messageOfLoadingGains(const std::string& path, const std::string& experiment) {
+  try {
+    loadPiGains(path, experiment);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "loaded " << path;
+  return "";
+}
+
+TEST(Config, PiGainsNameTheirExperimentAndStayBounded) {
+  TemporaryDirectory dir;
+  writePiGains(dir.path("gains.yaml"), "smooth", {20.88, 11.08}, 0.07);
+  EXPECT_NE(messageOfLoadingGains(dir.path("gains.yaml"), "offsets")
+                .find("fitted for 'smooth', not for 'offsets'"),
+            std::string::npos);
+  const std::string old_file = dir.write("old.yaml",
+                                         "pi_gains:\n  proportional: 1\n  integral: 1\n"
+                                         "  mean_training_cost: 0\n");
+  EXPECT_NE(messageOfLoadingGains(old_file, "smooth").find("names no experiment"),
+            std::string::npos);
+  const std::string huge = dir.write("huge.yaml",
+                                     "pi_gains:\n  experiment: smooth\n  proportional: 1e308\n"
+                                     "  integral: 1\n  mean_training_cost: 0\n");
+  EXPECT_NE(messageOfLoadingGains(huge, "smooth").find("proportional"), std::string::npos);
+}
+
+TEST(Config, ValuesOutsidePhysicalRangesAreErrors) {
+  TemporaryDirectory dir;
+  const std::string experiment = readFile(testing::configDir() + "/experiments/smooth.yaml");
+  for (const auto& [key, value] : {std::pair<std::string, std::string>{"reward_beta: ", "1e308"},
+                                   {"knot_amplitude: ", "1e308"}}) {
+    std::string text = experiment;
+    const auto at = text.find(key) + key.size();
+    text.replace(at, text.find('\n', at) - at, value);
+    try {
+      loadExperimentConfig(dir.write("bad.yaml", text));
+      ADD_FAILURE() << key << value << " accepted";
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find(key.substr(0, key.size() - 2)), std::string::npos)
+          << e.what();
+    }
+  }
 }
 
 }  // namespace

@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <limits>
 
 #include "../temporary_directory.hpp"
+#include "hostile_weights.hpp"
 #include "ppo_tracking/io/atomic_file.hpp"
 
 namespace ppo_tracking {
@@ -62,7 +64,10 @@ TEST_F(WeightsFileTest, RoundTripIsBitwise) {
   EXPECT_EQ(read.actor.parameters(), weights_.actor.parameters());
   EXPECT_EQ(read.critic.parameters(), weights_.critic.parameters());
   EXPECT_EQ(read.log_std, weights_.log_std);
-  EXPECT_FALSE(std::filesystem::exists(path_ + ".tmp." + std::to_string(::getpid())));
+  for (const auto& entry :
+       std::filesystem::directory_iterator(std::filesystem::path(path_).parent_path()))
+    EXPECT_EQ(entry.path().filename().string().find(".tmp."), std::string::npos)
+        << "temporary left: " << entry.path();
 }
 
 TEST_F(WeightsFileTest, TruncatedFileIsReportedAsTruncated) {
@@ -108,6 +113,40 @@ TEST_F(WeightsFileTest, WrongArgumentOrShapeIsAMismatchSayingWhich) {
   WeightsExpectation wrong_shape{
       ArgumentKind::Residual, 3, 5, MlpShape::tanhHidden(5, {400, 300}, 1, Activation::Relu), {}};
   EXPECT_EQ(reasonOfReading(path_, wrong_shape), Reason::Mismatch);
+}
+
+std::string messageOfDecoding(const std::string& content) {
+  try {
+    decodeWeights(content, "hostile weights");
+  } catch (const WeightsFileError& error) {
+    EXPECT_EQ(error.reason(), Reason::Malformed);
+    return error.what();
+  }
+  ADD_FAILURE() << "decoding did not fail";
+  return "";
+}
+
+TEST(HostileWeights, DeclaredSizesAreBoundedBeforeAllocating) {
+  // ~60 bytes with a valid checksum that once asked for 16 GB.
+  const std::string wide = test::wideLayerWeights(1000000000);
+  EXPECT_LT(wide.size(), 100u);
+  EXPECT_NE(messageOfDecoding(wide).find("wider than the limit of 4096"), std::string::npos);
+  // Within the width limit, but the file does not hold the parameters.
+  EXPECT_NE(messageOfDecoding(test::wideLayerWeights(4096)).find("more than the"),
+            std::string::npos);
+}
+
+TEST(HostileWeights, NonFiniteValuesAreRefusedNamingTheField) {
+  PolicyWeights weights = sampleWeights();
+  weights.critic.parameters()[5] = std::numeric_limits<float>::infinity();
+  EXPECT_NE(messageOfDecoding(encodeWeights(weights)).find("critic parameter 5 is inf"),
+            std::string::npos);
+  weights = sampleWeights();
+  weights.log_std = std::numeric_limits<float>::quiet_NaN();
+  EXPECT_NE(messageOfDecoding(encodeWeights(weights)).find("log_std is nan"), std::string::npos);
+  weights = sampleWeights();
+  weights.centring.input_speed = std::numeric_limits<double>::infinity();
+  EXPECT_NE(messageOfDecoding(encodeWeights(weights)).find("centring"), std::string::npos);
 }
 
 TEST(ArgumentNameTest, NamesFollowThePaper) {

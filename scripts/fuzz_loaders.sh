@@ -1,0 +1,56 @@
+#!/usr/bin/env bash
+# Fuzzes every loader (test/fuzz/*_fuzz.cpp) with libFuzzer for a set time:
+#   scripts/fuzz_loaders.sh [seconds per target, default 60] [target ...]
+# Builds the targets with clang++ -fsanitize=fuzzer,address in
+# build/fuzz (core-only), seeds each from the repository's own files, runs
+# it under nice -n 10 with a 512 MB allocation limit (a file that declares a
+# huge size is a finding, not a bad_alloc), and prints per target the
+# executions and whether it crashed. Exits non-zero when one crashed; the
+# crashing input is left in build/fuzz/artifacts/.
+set -eo pipefail
+export PATH=/usr/bin:$PATH
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+seconds=${1:-60}
+shift || true
+build="$root/build/fuzz"
+
+cmake -S "$root" -B "$build" -DCMAKE_CXX_COMPILER=clang++ -DPPO_TRACKING_CORE_ONLY=ON \
+  -DPPO_TRACKING_FUZZ=ON -DPPO_TRACKING_NATIVE=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+nice -n 10 cmake --build "$build" -j"$(nproc)" --target fuzz_targets
+
+# Seeds: the configs, the recorded profile, a committed policy (raw, and its
+# payload behind an odd first byte: see test/fuzz/framed_payload.hpp).
+seed() {  # target, files...
+  local dir="$build/corpus/$1"; shift
+  mkdir -p "$dir"
+  for f in "$@"; do cp "$f" "$dir/"; done
+}
+seed experiment_yaml_fuzz "$root"/config/experiments/*.yaml
+seed plant_yaml_fuzz "$root/config/plant.yaml"
+seed ppo_yaml_fuzz "$root/config/ppo.yaml" "$root/test/ros/ppo_tiny.yaml"
+seed csv_reference_fuzz "$root/config/references/recorded_profile.csv"
+policy="$root/docs/results/policies/smooth_RPPO1_run_00.weights"
+seed weights_file_fuzz "$policy"
+{ printf '\001'; tail -c +21 "$policy" | head -c -8; } >"$build/corpus/weights_file_fuzz/payload"
+mkdir -p "$build/corpus/checkpoint_fuzz" "$build/artifacts"
+
+targets=("$@")
+[ ${#targets[@]} -gt 0 ] || targets=(experiment_yaml_fuzz plant_yaml_fuzz ppo_yaml_fuzz
+                                     csv_reference_fuzz weights_file_fuzz checkpoint_fuzz)
+status=0
+printf '%-22s %12s %8s\n' target executions crashes
+for target in "${targets[@]}"; do
+  log="$build/$target.log"
+  crashed=0
+  nice -n 10 "$build/$target" -max_total_time="$seconds" -malloc_limit_mb=512 \
+    -rss_limit_mb=2048 -timeout=10 -print_final_stats=1 \
+    -artifact_prefix="$build/artifacts/$target-" "$build/corpus/$target" >"$log" 2>&1 ||
+    crashed=1
+  runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
+  printf '%-22s %12s %8s\n' "$target" "${runs:-?}" "$crashed"
+  if [ "$crashed" -ne 0 ]; then
+    status=1
+    grep -m3 -E '^==[0-9]+==ERROR|^SUMMARY|out-of-memory|deadly signal' "$log" | sed 's/^/    /'
+  fi
+done
+exit "$status"

@@ -1,0 +1,1 @@
+../../../../config/experiments/smooth.yaml

@@ -1,0 +1,69 @@
+#!/usr/bin/env bash
+# A plant killed (SIGKILL) in the middle of an evaluation through
+# experiment.launch (PI, lock-step): the launch ends, the evaluator logs one
+# FAILED line, writes no results JSON but keeps the finished episodes in
+# <output>.partial.csv; a relaunch of the same evaluation resumes there and
+# writes a complete JSON whose first episodes are the kept ones. Needs the
+# catkin devel space sourced (ctest in build/.ws/build after
+# `source devel/setup.bash`).
+set -eo pipefail
+export PATH=/usr/bin:$PATH
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
+work=$(mktemp -d)
+launch_pid=
+cleanup() {
+  [ -n "$launch_pid" ] && kill "$launch_pid" 2>/dev/null && wait "$launch_pid" 2>/dev/null
+  rm -rf "$work"
+}
+trap cleanup EXIT
+fail() { echo "node_death_test: $*" >&2; exit 1; }
+
+export ROS_HOME="$work/ros_home"
+port=$(/usr/bin/python3 -c 'import socket; s=socket.socket(); s.bind(("", 0)); print(s.getsockname()[1])')
+export ROS_MASTER_URI=http://localhost:$port
+output="$work/results/ros_pi.json"
+partial="$output.partial.csv"
+episodes=100
+launch() {  # log file
+  roslaunch -p "$port" ppo_tracking experiment.launch controller:=pi experiment:=smooth \
+    episodes:=$episodes output:="$output" gains_file:="$root/test/ros/pi_gains_paper.yaml" \
+    >"$1" 2>&1 &
+  launch_pid=$!
+}
+kept() { [ -f "$partial" ] && echo $(($(wc -l <"$partial") - 2)) || echo 0; }
+
+launch "$work/first.log"
+for _ in $(seq 600); do [ "$(kept)" -ge 5 ] && break; sleep 0.1; done
+[ "$(kept)" -ge 5 ] || { tail -20 "$work/first.log"; fail "no 5 episodes within 60 s"; }
+plant=$(rosnode info -q /plant 2>/dev/null | sed -n 's/^Pid: //p')
+[ -n "$plant" ] || fail "no pid of /plant"
+kill -9 "$plant"
+wait "$launch_pid" || true
+launch_pid=
+done_first=$(kept)
+echo "killed the plant (pid $plant) after $done_first of $episodes episodes"
+[ "$done_first" -lt "$episodes" ] || fail "the evaluation finished before the kill"
+[ ! -f "$output" ] || fail "a results file $output after the kill"
+grep -q "FAILED: evaluation incomplete after $done_first of $episodes episodes" "$work/first.log" ||
+  { tail -20 "$work/first.log"; fail "no FAILED line"; }
+cp "$partial" "$work/kept.csv"
+
+launch "$work/second.log"
+wait "$launch_pid" || true
+launch_pid=
+grep -q "resuming from $partial: $done_first of $episodes episodes done" "$work/second.log" ||
+  { tail -20 "$work/second.log"; fail "the relaunch did not resume"; }
+[ -f "$output" ] || { tail -20 "$work/second.log"; fail "no results file after the relaunch"; }
+[ ! -f "$partial" ] || fail "the partial file outlived the complete evaluation"
+/usr/bin/python3 - "$output" "$work/kept.csv" "$episodes" <<'PY' || fail "results differ"
+import csv, json, sys
+rows = json.load(open(sys.argv[1]))["rows"]
+rewards = rows[0]["episodic_rewards"]
+kept = [float(r["episodic_reward"]) for r in csv.DictReader(
+    line for line in open(sys.argv[2]) if not line.startswith("#"))]
+assert rows[0]["controller"] == "PI", rows[0]["controller"]
+assert len(rewards) == int(sys.argv[3]), len(rewards)
+assert rewards[:len(kept)] == kept, (rewards[:len(kept)], kept)
+print(f"resumed: {len(rewards)} episodes, the first {len(kept)} as kept")
+PY
+echo "node_death_test: passed"
