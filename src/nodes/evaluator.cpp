@@ -7,6 +7,7 @@
 #include "ppo_tracking/control/evaluation.hpp"
 #include "ppo_tracking/control/evaluation_progress.hpp"
 #include "ppo_tracking/io/atomic_file.hpp"
+#include "ppo_tracking/nodes/node_main.hpp"
 
 namespace ppo_tracking::nodes {
 
@@ -68,9 +69,9 @@ int EvaluatorNode::run() {
         progress && progress->episodes() > 0
             ? "; the finished episodes are in " + progress->path() + ", a relaunch resumes there"
             : "";
-    ROS_ERROR("FAILED: evaluation incomplete after %zu of %u episodes (%s)%s; no %s written",
-              row.rewards.size(), episodes_, e.what(), kept.c_str(),
-              output_.empty() ? "results file" : output_.c_str());
+    logFailed("evaluation incomplete after " + std::to_string(row.rewards.size()) + " of " +
+              std::to_string(episodes_) + " episodes (" + e.what() + ")" + kept + "; no " +
+              (output_.empty() ? "results file" : output_) + " written");
     return 1;
   }
 }

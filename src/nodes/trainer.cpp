@@ -9,6 +9,7 @@
 #include "ppo_tracking/SetPolicy.h"
 #include "ppo_tracking/control/evaluation.hpp"
 #include "ppo_tracking/nodes/experiment_library.hpp"
+#include "ppo_tracking/nodes/node_main.hpp"
 #include "ppo_tracking/nodes/peer_connections.hpp"
 #include "ppo_tracking/nodes/policy_messages.hpp"
 #include "ppo_tracking/training/run_files.hpp"
@@ -83,7 +84,7 @@ int TrainerNode::run() {
     const std::string resume = std::filesystem::exists(files.checkpoint())
                                    ? "a relaunch resumes from " + files.checkpoint()
                                    : "no checkpoint yet: a relaunch starts the run afresh";
-    ROS_ERROR("FAILED: training stopped: %s; %s", e.what(), resume.c_str());
+    logFailed(std::string("training stopped: ") + e.what() + "; " + resume);
     return 1;
   }
 }

@@ -13,7 +13,7 @@ work=$(mktemp -d)
 launch_pid=
 cleanup() {
   [ -n "$launch_pid" ] && kill "$launch_pid" 2>/dev/null && wait "$launch_pid" 2>/dev/null
-  rm -rf "$work"
+  [ -n "$KEEP" ] || rm -rf "$work"
 }
 trap cleanup EXIT
 fail() { echo "node_death_test: $*" >&2; exit 1; }
@@ -35,7 +35,7 @@ kept() { [ -f "$partial" ] && echo $(($(wc -l <"$partial") - 2)) || echo 0; }
 launch "$work/first.log"
 for _ in $(seq 600); do [ "$(kept)" -ge 5 ] && break; sleep 0.1; done
 [ "$(kept)" -ge 5 ] || { tail -20 "$work/first.log"; fail "no 5 episodes within 60 s"; }
-plant=$(rosnode info -q /plant 2>/dev/null | sed -n 's/^Pid: //p')
+plant=$(sed -n 's/.*process\[plant-[0-9]*\]: started with pid \[\([0-9]*\)\].*/\1/p' "$work/first.log")
 [ -n "$plant" ] || fail "no pid of /plant"
 kill -9 "$plant"
 wait "$launch_pid" || true

@@ -4,8 +4,10 @@
 #include <ros/init.h>
 #include <ros/node_handle.h>
 
+#include <cstdio>
 #include <exception>
 #include <memory>
+#include <string>
 
 namespace ppo_tracking::nodes {
 
@@ -27,6 +29,16 @@ int runNode(int argc, char** argv, const char* name, Run&& run) {
     return 1;
   }
   return run(*node);
+}
+
+// The one line that says a driver failed ("FAILED: <what>"). roscpp's
+// shutdown (roslaunch ending the graph with SIGINT) silences rosconsole, so
+// then it goes to stderr directly.
+inline void logFailed(const std::string& what) {
+  if (ros::ok())
+    ROS_ERROR("FAILED: %s", what.c_str());
+  else
+    std::fprintf(stderr, "[ERROR] FAILED: %s\n", what.c_str());
 }
 
 template <typename Node>
