@@ -18,8 +18,10 @@ cmake -S "$root" -B "$build" -DCMAKE_CXX_COMPILER=clang++ -DPPO_TRACKING_CORE_ON
   -DPPO_TRACKING_FUZZ=ON -DPPO_TRACKING_NATIVE=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
 nice -n 10 cmake --build "$build" -j"$(nproc)" --target fuzz_targets
 
-# Seeds: the configs, the recorded profile, a committed policy (raw, and its
-# payload behind an odd first byte: see test/fuzz/framed_payload.hpp).
+# Seeds: the configs, the recorded profile, and a small RPPO1 weights file
+# (3-4-1 actor and critic; raw, and its payload behind an odd first byte:
+# see test/fuzz/framed_payload.hpp). The paper's policies are a megabyte,
+# too large a seed.
 seed() {  # target, files...
   local dir="$build/corpus/$1"; shift
   mkdir -p "$dir"
@@ -29,9 +31,21 @@ seed experiment_yaml_fuzz "$root"/config/experiments/*.yaml
 seed plant_yaml_fuzz "$root/config/plant.yaml"
 seed ppo_yaml_fuzz "$root/config/ppo.yaml" "$root/test/ros/ppo_tiny.yaml"
 seed csv_reference_fuzz "$root/config/references/recorded_profile.csv"
-policy="$root/docs/results/policies/smooth_RPPO1_run_00.weights"
-seed weights_file_fuzz "$policy"
-{ printf '\001'; tail -c +21 "$policy" | head -c -8; } >"$build/corpus/weights_file_fuzz/payload"
+mkdir -p "$build/corpus/weights_file_fuzz"
+/usr/bin/python3 - "$build/corpus/weights_file_fuzz" <<'PY'
+import struct, sys
+def network(inputs, hidden, head):
+    layers = struct.pack("<i", 2) + struct.pack("<iii", inputs, hidden, 0) + struct.pack("<iii", hidden, 1, head)
+    count = (inputs + 1) * hidden + hidden + 1
+    return layers + struct.pack("<Q", count) + struct.pack("<%df" % count, *[0.01 * i for i in range(count)])
+payload = struct.pack("<iidd", 2, 1, 209.0, 10.0) + network(3, 4, 1) + struct.pack("<f", 2.3) + network(3, 4, 2)
+hash = 0xcbf29ce484222325
+for byte in payload:
+    hash = ((hash ^ byte) * 0x100000001b3) & 0xffffffffffffffff
+open(sys.argv[1] + "/small.weights", "wb").write(
+    b"PPOTRKWT" + struct.pack("<IQ", 1, len(payload)) + payload + struct.pack("<Q", hash))
+open(sys.argv[1] + "/small.payload", "wb").write(b"\001" + payload)
+PY
 mkdir -p "$build/corpus/checkpoint_fuzz" "$build/artifacts"
 
 targets=("$@")
@@ -42,7 +56,7 @@ printf '%-22s %12s %8s\n' target executions crashes
 for target in "${targets[@]}"; do
   log="$build/$target.log"
   crashed=0
-  nice -n 10 "$build/$target" -max_total_time="$seconds" -malloc_limit_mb=512 \
+  nice -n 10 "$build/$target" -max_total_time="$seconds" -max_len=8192 -malloc_limit_mb=512 \
     -rss_limit_mb=2048 -timeout=10 -print_final_stats=1 \
     -artifact_prefix="$build/artifacts/$target-" "$build/corpus/$target" >"$log" 2>&1 ||
     crashed=1

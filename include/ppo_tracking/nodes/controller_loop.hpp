@@ -28,9 +28,10 @@ Horizon horizonOf(const ReferenceHorizon& horizon);
 // new episode it takes the controller `controller_for_episode` returns and
 // resets it; when that is none (a policy node without weights) the step is
 // rejected ("no controller") and the next one asks again. Measures each
-// controller call (~get_latency). Reads ~input_timeout, ~peer_timeout and
+// controller call (~get_latency). Reads ~input_timeout, ~peer_timeout,
 // ~expected_subscribers (of clutch_torque: the plant, and the episode
-// driver when there is one).
+// driver when there is one) and the input range ~max_speed, ~max_torque
+// (ControllerInputPairing rejects what lies outside).
 class ControllerLoop {
  public:
   using ControllerForEpisode = std::function<Controller*()>;
