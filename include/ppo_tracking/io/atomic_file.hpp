@@ -14,7 +14,8 @@ inline constexpr char kTemporaryInfix[] = ".tmp.";
 // a missing permission, a directory at `path`).
 void writeFileAtomically(const std::string& path, const std::string& content);
 
-// Throws std::runtime_error with the system's reason.
+// The whole file; std::runtime_error names the path and the reason (a
+// folder is "is a directory").
 std::string readFile(const std::string& path);
 
 // Removes the temporaries that writes killed before their rename left in

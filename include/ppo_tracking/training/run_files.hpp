@@ -53,7 +53,8 @@ std::string describeConfig(const std::string& plant_yaml, const std::string& exp
 
 // The key paths ("ppo.actor_learning_rate", "training.seed") whose values
 // differ between two configs of describeConfig, or that only one holds;
-// comments and layout do not count. Throws YamlError for an unreadable one.
+// comments and layout do not count. Throws std::runtime_error for an
+// unreadable one.
 std::vector<std::string> configDifferences(const std::string& old_config,
                                            const std::string& new_config);
 

@@ -56,9 +56,12 @@ void writeFileAtomically(const std::string& path, const std::string& content) {
 }
 
 std::string readFile(const std::string& path) {
-  requireNotDirectory(path);
+  // An ifstream opens a folder and reads nothing from it.
+  std::error_code ignored;
+  if (std::filesystem::is_directory(path, ignored))
+    throw std::runtime_error(path + ": is a directory, not a file");
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot open file: " + systemError());
+  if (!in) throw std::runtime_error(path + ": cannot open file (" + std::strerror(errno) + ")");
   std::ostringstream buffer;
   buffer << in.rdbuf();
   return buffer.str();

@@ -92,7 +92,8 @@ void trainRun(const TrainingJob& job, const SweepOptions& options,
   const Experiment experiment = Experiment::load(options.config_dir, job.experiment);
   const ArgumentLayout layout =
       ArgumentLayout::parse(job.argument, experiment.plant().operating_point);
-  const RunFiles files(runDirectory(options.results_dir, job.experiment, layout.name(), job.run));
+  const RunFiles files(
+      runDirectory(options.results_dir, experiment.name(), layout.name(), job.run));
   if (std::filesystem::is_directory(files.directory)) removeTemporaries(files.directory);
   if (files.finished()) {
     std::filesystem::remove(files.checkpoint());  // left by a kill before the final remove
@@ -101,9 +102,9 @@ void trainRun(const TrainingJob& job, const SweepOptions& options,
 
   const auto start = std::chrono::steady_clock::now();
   TrainingRun run(experiment, layout, options.config, job.run);
-  const std::string config = describeConfig(
-      readFile(options.config_dir + "/plant.yaml"),
-      readFile(options.config_dir + "/experiments/" + job.experiment + ".yaml"), options.config);
+  const std::string config =
+      describeConfig(readFile(options.config_dir + "/plant.yaml"),
+                     readFile(experiment.config().source_path), options.config);
   if (std::filesystem::exists(files.checkpoint())) {
     requireSameConfig(files, config);
     run.loadCheckpoint(files.checkpoint());
@@ -136,7 +137,7 @@ void trainRun(const TrainingJob& job, const SweepOptions& options,
   writeWeightsFile(files.bestWeights(), run.bestWeights());
   writeWeightsFile(files.lastWeights(), run.currentWeights());
   RunSummary summary;
-  summary.experiment = job.experiment;
+  summary.experiment = experiment.name();
   summary.argument = layout.name();
   summary.run = job.run;
   summary.episodes = run.episodesDone();
