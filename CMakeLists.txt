@@ -20,6 +20,7 @@ option(PPO_TRACKING_CORE_ONLY "Build the ROS-agnostic core, its tools and unit t
 # this machine's instruction set and numbers differ in the last bits.
 option(PPO_TRACKING_NATIVE "Compile for this machine's CPU (-march=native)" OFF)
 option(PPO_TRACKING_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(PPO_TRACKING_FUZZ "Core-only, clang: the loaders' libFuzzer targets (test/fuzz)" OFF)
 
 if(NOT PPO_TRACKING_CORE_ONLY)
   # catkin first: catkin_package() must precede every target.
@@ -34,6 +35,9 @@ if(PPO_TRACKING_CORE_ONLY)
   enable_testing()
   find_package(GTest REQUIRED)
   include(cmake/unit_tests.cmake)
+  if(PPO_TRACKING_FUZZ)
+    include(cmake/fuzz_targets.cmake)
+  endif()
   add_executable(ppo_tracking_unit_tests ${PPO_TRACKING_UNIT_TEST_SOURCES})
   target_link_libraries(ppo_tracking_unit_tests ppo_tracking_core GTest::gtest_main)
   ppo_tracking_unit_test_options(ppo_tracking_unit_tests)

@@ -57,7 +57,7 @@ ppo_tracking_rostest(graph_equality_test graph_equality_pi graph_equality_pi_nex
                      graph_equality_oracle graph_equality_policy graph_equality_deployed)
 target_link_libraries(graph_equality_test ppo_tracking_deployed_policy_c)
 ppo_tracking_rostest(plant_rejection_test plant_rejection)
-ppo_tracking_rostest(controller_rejection_test controller_rejection)
+ppo_tracking_rostest(controller_rejection_test controller_rejection controller_rejection_oracle)
 ppo_tracking_rostest(policy_rejection_test policy_rejection)
 ppo_tracking_rostest(trainer_equality_test trainer_equality)
 # The same numbers with every node of the graph a nodelet of one manager.
@@ -65,6 +65,10 @@ foreach(test graph_equality_pi graph_equality_oracle graph_equality_policy)
   add_rostest(test/ros/${test}.test ARGS nodelets:=true DEPENDENCIES graph_equality_test)
 endforeach()
 add_rostest(test/ros/trainer_equality.test ARGS nodelets:=true DEPENDENCIES trainer_equality_test)
+
+# A plant killed mid-evaluation: the finished episodes stay on disk and a
+# relaunch completes the evaluation.
+add_test(NAME node_death COMMAND ${PROJECT_SOURCE_DIR}/test/ros/node_death_test.sh)
 
 # `catkin_make install` into a temporary prefix, then the installed tool, the
 # lock-step graph (with a bag recorded into a new folder) and a downstream

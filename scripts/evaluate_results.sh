@@ -45,7 +45,7 @@ all_policies=$(IFS=,; echo "${all[*]}")
 for tested in "${experiments[@]}" "$root/config/experiments/recorded_profile.yaml"; do
   name=$(basename "$tested" .yaml)
   "$bin/evaluate" --experiment "$tested" \
-    --pi-gains "$results/smooth/pi_gains.yaml,$results/smooth/pi_gains_next.yaml" \
+    --pi-gains "smooth=$results/smooth/pi_gains.yaml,smooth=$results/smooth/pi_gains_next.yaml" \
     --oracle-horizons 0,1,3 --policies "$all_policies" \
     --output "$results/generalisation/$name.json" >/dev/null
 done

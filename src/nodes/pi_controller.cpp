@@ -23,7 +23,7 @@ PiForm fitForm(const ParameterReader& parameters) {
 
 PiGains loadGains(const ParameterReader& parameters, const std::string& path) {
   try {
-    return loadPiGains(path);
+    return loadPiGains(path, experiment.name());
   } catch (const std::exception& e) {
     parameters.fail("gains_file", e.what());
   }
@@ -60,13 +60,13 @@ PiControllerNode::PiControllerNode(ros::NodeHandle& handle, ros::NodeHandle& pri
     return;
   }
   if (!parameters.boolean("fit_if_missing", false))
-    parameters.fail("gains_file", "no file " + path +
-                                      "; create it with `rosrun ppo_tracking fit_pi_gains "
-                                      "--experiment " +
-                                      experiment.name() +
-                                      (fitForm(parameters).horizon() ? " --error-reference next"
-                                                                     : "") +
-                                      " --output " + path + "` or set ~fit_if_missing");
+    parameters.fail("gains_file",
+                    "no file " + path +
+                        "; create it with `rosrun ppo_tracking fit_pi_gains "
+                        "--experiment " +
+                        experiment.name() +
+                        (fitForm(parameters).horizon() ? " --error-reference next" : "") +
+                        " --output " + path + "` or set ~fit_if_missing");
   fit_ = std::thread([this, experiment, path] {
     try {
       start(fitGains(parameters_, experiment, path));
@@ -108,9 +108,13 @@ bool PiControllerNode::applyGains(const PiGains& gains, const std::string& subje
   statistics.received();
   const std::string text =
       "K_P = " + std::to_string(gains.proportional) + ", K_I = " + std::to_string(gains.integral);
-  if (!std::isfinite(gains.proportional) || !std::isfinite(gains.integral)) {
-    statistics.reject("invalid gains", subject, text + ": both must be finite");
-    message = "invalid gains " + text + ": both must be finite";
+  const bool valid = std::isfinite(gains.proportional) && std::isfinite(gains.integral) &&
+                     std::abs(gains.proportional) <= kMaxPiGain &&
+                     std::abs(gains.integral) <= kMaxPiGain;
+  if (!valid) {
+    const std::string why = ": both must be finite, within +-" + std::to_string(kMaxPiGain);
+    statistics.reject("invalid gains", subject, text + why);
+    message = "invalid gains " + text + why;
     return false;
   }
   gains_.proportional = gains.proportional;  // the form stays the file's

@@ -15,9 +15,10 @@ struct NamedController {
 };
 
 // The rows the evaluation tools compare, in this order: one PI per gains
-// file (labelled by its form: PI, PI+1, ...), one preview oracle per
-// horizon, then saved policies given as "LABEL=WEIGHTS" or "WEIGHTS"
-// (labelled by their argument layout).
+// file (labelled by its form: PI, PI+1, ...; "GAINS", fitted for
+// `experiment`, or "EXPERIMENT=GAINS", fitted for another one on purpose),
+// one preview oracle per horizon, then saved policies given as
+// "LABEL=WEIGHTS" or "WEIGHTS" (labelled by their argument layout).
 std::vector<NamedController> makeControllers(const Experiment& experiment,
                                              const std::vector<std::string>& pi_gains_paths,
                                              const std::vector<int>& oracle_horizons,

@@ -90,10 +90,15 @@ class PiController : public Controller {
   PiLaw<double> law_;
 };
 
+// Largest |K_P|, |K_I| a gains file or SetPiGains may hold.
+constexpr double kMaxPiGain = 1e6;
+
 // The gains file the fit writes and the PI node and evaluation load; a file
-// without the form's keys (written before them) holds the causal form.
+// without the form's keys (written before them) holds the causal form. The
+// file names the experiment it was fitted for; loading it for another one
+// (or a file naming none) throws ConfigError.
 void writePiGains(const std::string& path, const std::string& experiment, const PiGains& gains,
                   double cost);
-PiGains loadPiGains(const std::string& path);
+PiGains loadPiGains(const std::string& path, const std::string& experiment);
 
 }  // namespace ppo_tracking

@@ -2,6 +2,7 @@
 
 #include <ros/node_handle.h>
 #include <ros/service_server.h>
+#include <ros/time.h>
 
 #include <cstdint>
 #include <map>
@@ -13,8 +14,10 @@
 namespace ppo_tracking::nodes {
 
 // What a node received, rejected and did, served as ~get_statistics and
-// reported on /diagnostics (reportInputs). Every rejection is logged with
-// ROS_WARN naming the message, the reason and the offending detail.
+// reported on /diagnostics (reportInputs). Every rejection is counted; it is
+// logged with ROS_WARN naming the message, the reason and the offending
+// detail at most once a second per reason (a bad publisher at 100 Hz would
+// flood the log), with how many went unlogged.
 class InputStatistics {
  public:
   // Advertises ~get_statistics and the node's diagnostics on its private handle.
@@ -41,7 +44,13 @@ class InputStatistics {
   std::uint64_t steps_ = 0;
   std::uint64_t timeouts_ = 0;
   std::uint64_t missed_deadlines_ = 0;
+  struct Throttle {
+    ros::WallTime last_warning;
+    std::uint64_t unlogged = 0;
+  };
+
   std::map<std::string, std::uint64_t> rejections_;
+  std::map<std::string, Throttle> throttles_;
   ros::ServiceServer service_;
   NodeDiagnostics diagnostics_;
   GetStatistics::Response reported_;  // at the previous diagnostics report

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -55,6 +56,13 @@ class WeightsFileError : public std::runtime_error {
 //            u64 parameter count, f32 parameters (Mlp::parameters() order).
 // Version 1 (still read) had no transmission ratio and no SPPO kind.
 constexpr std::uint32_t kWeightsFileVersion = 2;
+
+// Limits a file must keep before anything it declares is allocated (the
+// paper's networks are 64 wide, N <= 3): at most 64 layers of at most
+// kMaxLayerWidth units, whose parameters the file must actually hold, and a
+// horizon of at most kMaxHorizon. Every value must be finite.
+constexpr std::int32_t kMaxLayerWidth = 4096;
+constexpr std::int32_t kMaxHorizon = 10000;
 
 // Written atomically (temporary file, then rename). Throws std::runtime_error.
 void writeWeightsFile(const std::string& path, const PolicyWeights& weights);

@@ -12,9 +12,14 @@ std::vector<NamedController> makeControllers(const Experiment& experiment,
                                              const std::vector<std::string>& policies) {
   const DriveTrainParameters& plant = experiment.plant().drive_train;
   std::vector<NamedController> controllers;
-  for (const std::string& path : pi_gains_paths) {
-    auto pi =
-        std::make_unique<PiController>(loadPiGains(path), plant.input_torque, plant.time_step);
+  for (const std::string& given : pi_gains_paths) {
+    // "<experiment>=<path>" uses gains fitted for another experiment on purpose.
+    const auto equals = given.find('=');
+    const std::string fitted_for =
+        equals == std::string::npos ? experiment.name() : given.substr(0, equals);
+    const std::string path = equals == std::string::npos ? given : given.substr(equals + 1);
+    auto pi = std::make_unique<PiController>(loadPiGains(path, fitted_for), plant.input_torque,
+                                             plant.time_step);
     controllers.push_back({pi->name(), std::move(pi)});
   }
   for (const int horizon : oracle_horizons) {

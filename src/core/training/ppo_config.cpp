@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "ppo_tracking/io/config_section.hpp"
+#include "ppo_tracking/ppo/weights_file.hpp"
 
 namespace ppo_tracking {
 
@@ -16,20 +17,22 @@ template <typename Visitor, typename Config>
 void visitPpoConfig(Visitor& root, Config& c) {
   root.section("ppo", [&](auto& ppo) {
     auto& a = c.agent;
-    ppo.integers("actor_hidden_sizes", a.actor_hidden_sizes, 1, 100000);
-    ppo.integers("critic_hidden_sizes", a.critic_hidden_sizes, 1, 100000);
-    ppo.number("actor_learning_rate", a.actor_learning_rate, Range::positive());
-    ppo.number("critic_learning_rate", a.critic_learning_rate, Range::positive());
+    // Widths a weights file may hold; learning rates above 1 only diverge.
+    ppo.integers("actor_hidden_sizes", a.actor_hidden_sizes, 1, kMaxLayerWidth);
+    ppo.integers("critic_hidden_sizes", a.critic_hidden_sizes, 1, kMaxLayerWidth);
+    const Range learning_rate{0.0, 1.0, /*min_exclusive=*/true};
+    ppo.number("actor_learning_rate", a.actor_learning_rate, learning_rate);
+    ppo.number("critic_learning_rate", a.critic_learning_rate, learning_rate);
     ppo.integer("batch_size", a.batch_size, 1, 1000000);
     ppo.integer("replay_buffer_size", a.replay_buffer_size, a.batch_size, 100000000);
-    ppo.number("initial_std", a.initial_std, Range::positive());
+    ppo.number("initial_std", a.initial_std, Range{0.0, 1e4, true});
     ppo.number("clip", a.clip, Range::between(0.0, 1.0));
     ppo.number("target_smoothing", a.target_smoothing, Range::between(0.0, 1.0));
     ppo.integer("target_update_period", a.target_update_period, 1, 1000000);
-    ppo.number("entropy_coefficient", a.entropy_coefficient, Range::nonNegative());
+    ppo.number("entropy_coefficient", a.entropy_coefficient, Range::between(0.0, 1e4));
     ppo.number("discount", a.discount, Range::between(0.0, 1.0));
     ppo.number("gae_lambda", a.gae_lambda, Range::between(0.0, 1.0));
-    ppo.number("actor_output_bias", a.actor_output_bias, Range::any());
+    ppo.number("actor_output_bias", a.actor_output_bias, Range::between(-1e4, 1e4));
   });
   root.section("training", [&](auto& training) {
     auto& t = c.training;

@@ -3,7 +3,11 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <sstream>
+#include <stdexcept>
+
+#include <yaml-cpp/yaml.h>
 
 #include "../io/json_text.hpp"
 #include "ppo_tracking/control/evaluation.hpp"
@@ -57,6 +61,55 @@ void writeRunSummary(const std::string& path, const RunSummary& s) {
 std::string describeConfig(const std::string& plant_yaml, const std::string& experiment_yaml,
                            const PpoConfig& config) {
   return plant_yaml + "\n" + experiment_yaml + "\n" + ppoConfigYaml(config);
+}
+
+namespace {
+
+// Every scalar and sequence of a document by its key path ("ppo.clip").
+void flatten(const YAML::Node& node, const std::string& path,
+             std::map<std::string, std::string>& values) {
+  if (node.IsMap()) {
+    for (const auto& entry : node)
+      flatten(entry.second, path.empty() ? entry.first.Scalar() : path + "." + entry.first.Scalar(),
+              values);
+  } else if (node.IsSequence()) {
+    std::string items;
+    for (const auto& item : node) {
+      std::map<std::string, std::string> flat;
+      flatten(item, "", flat);
+      for (const auto& [key, value] : flat) items += key + "=" + value + ";";
+    }
+    values[path] = items;
+  } else {
+    values[path] = node.IsScalar() ? node.Scalar() : "";
+  }
+}
+
+std::map<std::string, std::string> flatConfig(const std::string& text, const std::string& what) {
+  std::map<std::string, std::string> values;
+  try {
+    flatten(YAML::Load(text), "", values);
+  } catch (const YAML::Exception& error) {
+    throw std::runtime_error(what + " is not YAML: " + error.what());
+  }
+  return values;
+}
+
+}  // namespace
+
+std::vector<std::string> configDifferences(const std::string& old_config,
+                                           const std::string& new_config) {
+  const std::map<std::string, std::string> old_values =
+      flatConfig(old_config, "the run's config.yaml");
+  const std::map<std::string, std::string> new_values = flatConfig(new_config, "the new config");
+  std::vector<std::string> keys;
+  for (const auto& [key, value] : old_values) {
+    const auto found = new_values.find(key);
+    if (found == new_values.end() || found->second != value) keys.push_back(key);
+  }
+  for (const auto& [key, value] : new_values)
+    if (old_values.count(key) == 0) keys.push_back(key);
+  return keys;
 }
 
 }  // namespace ppo_tracking
