@@ -36,9 +36,10 @@
   <exec_depend>rosbag</exec_depend>
   <exec_depend>python3</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
-  <!-- the ONNX export of export_policy runs export_onnx.py -->
+  <!-- export_policy's ONNX export runs export_onnx.py (numpy; and Debian's
+       python3-onnx, which, like libxsmm-dev, the core's product library, has no
+       rosdep key: scripts/install_dependencies.sh installs both). -->
   <exec_depend>python3-numpy</exec_depend>
-  <exec_depend>python3-onnx</exec_depend>
 
   <test_depend>roslaunch</test_depend>
   <test_depend>rostest</test_depend>
