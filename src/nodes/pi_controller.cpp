@@ -21,7 +21,8 @@ PiForm fitForm(const ParameterReader& parameters) {
   return form;
 }
 
-PiGains loadGains(const ParameterReader& parameters, const std::string& path) {
+PiGains loadGains(const ParameterReader& parameters, const std::string& path,
+                  const Experiment& experiment) {
   try {
     return loadPiGains(path, experiment.name());
   } catch (const std::exception& e) {
@@ -39,7 +40,7 @@ PiGains fitGains(const ParameterReader& parameters, const Experiment& experiment
       PiGainFit(experiment, loadPiFitConfig(parameters.configDir() + "/pi_fit.yaml"), form).fit();
   writePiGains(path, experiment.name(), fit.gains, fit.cost);
   ROS_INFO("wrote %s", path.c_str());
-  return loadGains(parameters, path);
+  return loadGains(parameters, path, experiment);
 }
 
 }  // namespace
@@ -56,7 +57,7 @@ PiControllerNode::PiControllerNode(ros::NodeHandle& handle, ros::NodeHandle& pri
       plant_(experiment.plant().drive_train) {
   const std::string path = parameters.text("gains_file");
   if (std::filesystem::exists(path)) {
-    start(loadGains(parameters, path));
+    start(loadGains(parameters, path, experiment));
     return;
   }
   if (!parameters.boolean("fit_if_missing", false))

@@ -209,14 +209,15 @@ TEST(Config, PiGainsRecordTheirFormAndOlderFilesHoldTheCausalOne) {
   TemporaryDirectory dir;
   PiGains written{20.9, 0.4, {PiErrorReference::Next, true}};
   writePiGains(dir.path("next.yaml"), "smooth", written, 0.001);
-  const PiGains next = loadPiGains(dir.path("next.yaml"));
+  const PiGains next = loadPiGains(dir.path("next.yaml"), "smooth");
   EXPECT_EQ(next.form.error_reference, PiErrorReference::Next);
   EXPECT_TRUE(next.form.conditional_integration);
   EXPECT_EQ(next.form.name(), "PI+1 (CI)");
   const PiGains old = loadPiGains(
       dir.write("old.yaml",
                 "pi_gains:\n  experiment: smooth\n  proportional: 20.88\n  integral: 11.08\n"
-                "  mean_training_cost: 0.07\n"));
+                "  mean_training_cost: 0.07\n"),
+      "smooth");
   EXPECT_EQ(old.form.error_reference, PiErrorReference::Current);
   EXPECT_FALSE(old.form.conditional_integration);
   EXPECT_EQ(old.form.name(), "PI");
@@ -225,7 +226,7 @@ TEST(Config, PiGainsRecordTheirFormAndOlderFilesHoldTheCausalOne) {
                 "pi_gains:\n  experiment: smooth\n  proportional: 1\n  integral: 1\n"
                 "  error_reference: previous\n  mean_training_cost: 0\n");
   try {
-    loadPiGains(bad);
+    loadPiGains(bad, "smooth");
     FAIL();
   } catch (const ConfigError& error) {
     EXPECT_NE(std::string(error.what()).find("error_reference"), std::string::npos);
