@@ -25,6 +25,8 @@ echo "== fitting PI gains ($experiment)"
 "$bin/fit_pi_gains" --experiment "$experiment" --quiet --output "$results/$experiment/pi_gains.yaml"
 echo "== training $argument for $episodes episodes through the ROS graph (a finished run is kept)"
 source "$root/build/.ws/devel/setup.bash"
+# Progress lines as they come, though stdout is a pipe.
+export ROSCONSOLE_STDOUT_LINE_BUFFERED=1
 kind=$(echo "${argument:0:1}ppo" | tr '[:upper:]' '[:lower:]')
 roslaunch ppo_tracking experiment.launch experiment:="$experiment" controller:="$kind" \
   horizon:="${argument:4}" mode:=train episodes:="$episodes" results_root:="$root/$results" 2>&1 |
