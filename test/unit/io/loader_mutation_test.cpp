@@ -159,7 +159,7 @@ TEST_F(LoaderMutation, Checkpoint) {
   for (int i = 0; i < kMutants; ++i) {
     writeFileAtomically(path, i % 2 ? mutate(seed, random) : reframed(seed, "PPOTRKCK", 1, random));
     try {
-      run.loadCheckpoint(path);
+      static_cast<void>(run.loadCheckpoint(path));  // a warning is no refusal
     } catch (const BinaryFormatError&) {
       ++refused;
     } catch (const std::exception& e) {
