@@ -32,7 +32,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     ppo_tracking::writeFileAtomically(path,
                                       ppo_tracking::fuzz::fileOfInput(data, size, "PPOTRKCK", 1));
-    run().loadCheckpoint(path);
+    static_cast<void>(run().loadCheckpoint(path));
   } catch (const std::exception&) {
   }
   return 0;
