@@ -20,17 +20,23 @@ struct BadValue {
   std::string detail;
 };
 
-// Why `value` (named `field`) is no input a controller may act on, if it is not.
-std::optional<BadValue> checkValue(const std::string& field, double value, double limit,
+// Why `value` (named `field`, or `field[index]` for index >= 0) is no input a
+// controller may act on, if it is not. Formats only on a rejection.
+std::optional<BadValue> checkValue(const char* field, int index, double value, double limit,
                                    const char* unit) {
-  char text[128];
-  if (!std::isfinite(value)) {
-    std::snprintf(text, sizeof text, "%s = %g", field.c_str(), value);
+  const bool finite = std::isfinite(value);
+  if (finite && std::abs(value) <= limit) return std::nullopt;
+  char name[64];
+  if (index < 0)
+    std::snprintf(name, sizeof name, "%s", field);
+  else
+    std::snprintf(name, sizeof name, "%s[%d]", field, index);
+  char text[160];
+  if (!finite) {
+    std::snprintf(text, sizeof text, "%s = %g", name, value);
     return BadValue{"non-finite input", text};
   }
-  if (std::abs(value) <= limit) return std::nullopt;
-  std::snprintf(text, sizeof text, "%s = %g outside [-%g, %g] %s", field.c_str(), value, limit,
-                limit, unit);
+  std::snprintf(text, sizeof text, "%s = %g outside [-%g, %g] %s", name, value, limit, limit, unit);
   return BadValue{"input out of range", text};
 }
 
@@ -54,24 +60,23 @@ template <typename Message>
 bool ControllerInputPairing::accept(PendingMap<Message>& pending, const Message& message,
                                     const char* type, ros::WallTime now) {
   const StepKey key{message.episode, message.step};
-  const std::string subject = describe(type, message.episode, message.step);
-  if (last_handed_on_) {
-    if (key.first == last_handed_on_->first && key.second <= last_handed_on_->second) {
-      statistics_.reject("stale step", subject, actedOn());
-      return false;
-    }
+  if (last_handed_on_ && key.first == last_handed_on_->first &&
+      key.second <= last_handed_on_->second) {
+    statistics_.reject("stale step", describe(type, message.episode, message.step), actedOn());
+    return false;
   }
   if (!pending.emplace(key, Pending<Message>{message, now}).second) {
-    statistics_.reject("duplicate step", subject, "one is already waiting for its partner");
+    statistics_.reject("duplicate step", describe(type, message.episode, message.step),
+                       "one is already waiting for its partner");
     return false;
   }
   return true;
 }
 
 bool ControllerInputPairing::valid(const ShaftSpeeds& speeds) {
-  std::optional<BadValue> bad = checkValue("w_in", speeds.w_in, range_.max_speed, "rad/s");
-  if (!bad) bad = checkValue("w_out", speeds.w_out, range_.max_speed, "rad/s");
-  if (!bad) bad = checkValue("lagged_torque", speeds.lagged_torque, range_.max_torque, "Nm");
+  std::optional<BadValue> bad = checkValue("w_in", -1, speeds.w_in, range_.max_speed, "rad/s");
+  if (!bad) bad = checkValue("w_out", -1, speeds.w_out, range_.max_speed, "rad/s");
+  if (!bad) bad = checkValue("lagged_torque", -1, speeds.lagged_torque, range_.max_torque, "Nm");
   if (!bad) return true;
   statistics_.reject(bad->reason, describe("ShaftSpeeds", speeds.episode, speeds.step),
                      bad->detail);
@@ -79,17 +84,18 @@ bool ControllerInputPairing::valid(const ShaftSpeeds& speeds) {
 }
 
 bool ControllerInputPairing::valid(const ReferenceHorizon& horizon) {
-  const std::string subject = describe("ReferenceHorizon", horizon.episode, horizon.step);
+  // Named only on a rejection: this runs on every step.
+  const auto subject = [&] { return describe("ReferenceHorizon", horizon.episode, horizon.step); };
   if (horizon.values.size() != horizon_values_) {
-    statistics_.reject("wrong horizon length", subject,
+    statistics_.reject("wrong horizon length", subject(),
                        std::to_string(horizon.values.size()) +
                            " values, expected N + 1 = " + std::to_string(horizon_values_));
     return false;
   }
   for (std::size_t j = 0; j < horizon.values.size(); ++j)
     if (const std::optional<BadValue> bad = checkValue(
-            "values[" + std::to_string(j) + "]", horizon.values[j], range_.max_speed, "rad/s")) {
-      statistics_.reject(bad->reason, subject, bad->detail);
+            "values", static_cast<int>(j), horizon.values[j], range_.max_speed, "rad/s")) {
+      statistics_.reject(bad->reason, subject(), bad->detail);
       return false;
     }
   return true;
