@@ -160,7 +160,7 @@ std::string messageOfDecoding(const std::string& content) {
 }
 
 TEST(HostileWeights, DeclaredSizesAreBoundedBeforeAllocating) {
-  // ~60 bytes with a valid checksum that once asked for 16 GB.
+  // Under 100 bytes with a valid checksum that once asked for 16 GB.
   const std::string wide = test::wideLayerWeights(1000000000);
   EXPECT_LT(wide.size(), 100u);
   EXPECT_NE(messageOfDecoding(wide).find("wider than the limit of 4096"), std::string::npos);
