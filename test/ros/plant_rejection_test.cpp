@@ -182,7 +182,7 @@ TEST_F(PlantRejection, CsvExperimentErrorIsACountedRefusal) {
       test::rejections(test::statistics(kStatistics), "invalid experiment");
   std::string message;
   EXPECT_FALSE(reset("bad_csv", episode_ + 1, message));
-  EXPECT_NE(message.find("spans less than one time step"), std::string::npos) << message;
+  EXPECT_NE(message.find("less than one time step"), std::string::npos) << message;
   EXPECT_EQ(test::rejections(test::statistics(kStatistics), "invalid experiment"), before + 1);
   expectValidStep(0, 20.0);
 }
