@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Fuzzes every loader (test/fuzz/*_fuzz.cpp) with libFuzzer for a set time:
 #   scripts/fuzz_loaders.sh [seconds per target, default 60] [target ...]
+#   FUZZ_RUNS=1000000 scripts/fuzz_loaders.sh 7200   # stop each at 10^6 executions
 # Builds the targets with clang++ -fsanitize=fuzzer,address in
 # build/fuzz (core-only), seeds each from the repository's own files, runs
 # it under nice -n 10 with a 512 MB allocation limit (a file that declares a
@@ -56,7 +57,7 @@ printf '%-22s %12s %8s\n' target executions crashes
 for target in "${targets[@]}"; do
   log="$build/$target.log"
   crashed=0
-  nice -n 10 "$build/$target" -max_total_time="$seconds" -max_len=8192 -malloc_limit_mb=512 \
+  nice -n 10 "$build/$target" -max_total_time="$seconds" ${FUZZ_RUNS:+-runs="$FUZZ_RUNS"} -max_len=8192 -malloc_limit_mb=512 \
     -rss_limit_mb=2048 -timeout=10 -print_final_stats=1 \
     -artifact_prefix="$build/artifacts/$target-" "$build/corpus/$target" >"$log" 2>&1 ||
     crashed=1
