@@ -34,6 +34,7 @@
   <exec_depend>diagnostic_aggregator</exec_depend>
   <exec_depend>rosdiagnostic</exec_depend>
   <exec_depend>rosbag</exec_depend>
+  <exec_depend>rospy</exec_depend>
   <exec_depend>python3</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
   <!-- export_policy's ONNX export runs export_onnx.py (numpy; and Debian's

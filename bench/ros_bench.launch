@@ -35,6 +35,8 @@
     <arg name="manager" value="$(arg manager)"/>
     <arg name="experiment" value="$(arg experiment)"/>
     <arg name="horizon" value="$(arg horizon)"/>
+    <!-- policy and driver; in one manager one connection -->
+    <arg name="expected_subscribers" value="$(eval 1 if arg('nodelets') else 2)"/>
   </include>
   <include file="$(find ppo_tracking)/launch/policy.launch">
     <arg name="manager" value="$(arg manager)"/>

@@ -8,7 +8,8 @@ install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_
 install(TARGETS ${PPO_TRACKING_TOOLS} ${PPO_TRACKING_BENCHES} ${PPO_TRACKING_NODES}
                 ${PPO_TRACKING_ROS_BENCHES}
         RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-catkin_install_python(PROGRAMS bench/ros_training_time.py scripts/record_bag src/tools/export_onnx.py
+catkin_install_python(PROGRAMS bench/ros_training_time.py scripts/record_bag scripts/external_plant.py
+                      src/tools/export_onnx.py
                       DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY launch config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

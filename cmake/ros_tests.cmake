@@ -65,6 +65,11 @@ foreach(test graph_equality_pi graph_equality_oracle graph_equality_policy)
   add_rostest(test/ros/${test}.test ARGS nodelets:=true DEPENDENCIES graph_equality_test)
 endforeach()
 add_rostest(test/ros/trainer_equality.test ARGS nodelets:=true DEPENDENCIES trainer_equality_test)
+# Bring your own plant: the rospy plant of scripts/external_plant.py, written
+# against the plant contract alone, in place of the plant node.
+foreach(test external_plant_pi external_plant_policy)
+  add_rostest(test/ros/${test}.test DEPENDENCIES graph_equality_test)
+endforeach()
 
 # A plant killed mid-evaluation: the finished episodes stay on disk and a
 # relaunch completes the evaluation.

@@ -59,6 +59,10 @@
        value="$(eval (1 if arg('nodelets') else 3) + (1 if arg('record') else 0))"/>
   <arg name="torque_subscribers"
        value="$(eval (1 if arg('nodelets') else 2) + (1 if arg('record') else 0))"/>
+  <!-- The controller and the driver (the rewards' reference values) on
+       reference_horizon. -->
+  <arg name="horizon_subscribers"
+       value="$(eval (1 if arg('nodelets') else 2) + (1 if arg('record') else 0))"/>
   <!-- The trainer (and the recorder) on the PPO policy's transitions. -->
   <arg name="transition_subscribers"
        value="$(eval (1 if arg('mode') == 'train' else 0) + (1 if arg('record') else 0))"/>
@@ -85,6 +89,7 @@
     <arg name="manager" value="$(arg manager)"/>
     <arg name="experiment" value="$(arg experiment)"/>
     <arg name="horizon" value="$(arg reference_horizon)"/>
+    <arg name="expected_subscribers" value="$(arg horizon_subscribers)"/>
   </include>
   <include file="$(find ppo_tracking)/launch/controller_$(arg controller).launch" pass_all_args="true"/>
   <include file="$(find ppo_tracking)/launch/mode_$(arg mode).launch" pass_all_args="true"/>

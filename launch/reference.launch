@@ -6,10 +6,13 @@
   <arg name="load" value="$(eval 'load ppo_tracking/reference ' + arg('manager') + ' --no-bond' if arg('manager') else '')"/>
   <arg name="experiment" doc="smooth | discontinuities | offsets (config/experiments/)"/>
   <arg name="horizon" doc="N: the controller sees r_k .. r_k+N (0 for PI)"/>
+  <arg name="expected_subscribers" default="2"
+       doc="reference_horizon subscribers a reset waits for (the controller and the driver)"/>
 
   <node name="reference" pkg="$(arg package)" type="$(arg type)" args="$(arg load)" output="screen" required="true">
     <rosparam file="$(find ppo_tracking)/config/ros/reference_node.yaml" command="load"/>
     <param name="experiment" value="$(arg experiment)"/>
     <param name="horizon" value="$(arg horizon)"/>
+    <param name="expected_subscribers" value="$(arg expected_subscribers)"/>
   </node>
 </launch>

@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake
-  catkin ros-core-dev python3-rostest python3-rosbag python3-rostopic python3-roslaunch rosout
+  catkin ros-core-dev python3-rostest python3-rosbag python3-rostopic python3-roslaunch python3-rospy rosout
   ros-std-msgs libstd-msgs-dev ros-rosgraph-msgs libros-rosgraph-msgs-dev libnodeletlib-dev
   libroslib-dev librostest-dev librosbag-dev rosbash
   libnodeletlib-tools python3-nodelet libnodelet-dev libdiagnostic-updater-dev ros-diagnostic-msgs

@@ -4,12 +4,12 @@
 #include <ros/service.h>
 #include <ros/transport_hints.h>
 
-#include <algorithm>
 #include <chrono>
 #include <numeric>
 
 #include "ppo_tracking/ResetEpisode.h"
 #include "ppo_tracking/nodes/peer_connections.hpp"
+#include "ppo_tracking/plant/reward.hpp"
 
 namespace ppo_tracking::nodes {
 
@@ -18,14 +18,17 @@ double episodicReward(const PlayedEpisode& episode) {
 }
 
 EpisodeClient::EpisodeClient(const ros::NodeHandle& handle, ros::WallDuration episode_timeout,
-                             bool collect_transitions)
+                             double reward_beta, bool collect_transitions)
     : handle_(handle),
       episode_timeout_(episode_timeout),
+      reward_beta_(reward_beta),
       collect_transitions_(collect_transitions),
       spinner_(1, &queue_) {
   handle_.setCallbackQueue(&queue_);
   speeds_ = handle_.subscribe("shaft_speeds", 1000, &EpisodeClient::onSpeeds, this,
                               ros::TransportHints().tcpNoDelay());
+  horizon_ = handle_.subscribe("reference_horizon", 1000, &EpisodeClient::onHorizon, this,
+                               ros::TransportHints().tcpNoDelay());
   torque_ = handle_.subscribe("clutch_torque", 1000, &EpisodeClient::onTorque, this,
                               ros::TransportHints().tcpNoDelay());
   if (collect_transitions_)
@@ -39,16 +42,23 @@ void EpisodeClient::waitForServices(ros::WallDuration timeout) {
   plant_reset_ = connectService<ResetEpisode>(handle_, "plant/reset_episode", timeout);
 }
 
-void EpisodeClient::reset(ros::ServiceClient& service, const EpisodeSpec& spec) {
+ResetEpisode::Response EpisodeClient::reset(ros::ServiceClient& service, const EpisodeSpec& spec,
+                                            const ResetEpisode::Response& reference) {
   ResetEpisode reset;
   reset.request.experiment = spec.experiment;
   reset.request.reference_set = spec.reference_set;
   reset.request.reference_index = spec.reference_index;
   reset.request.episode = spec.episode;
+  reset.request.steps = reference.steps;
+  reset.request.initial_input_speed = reference.initial_input_speed;
   if (!service.call(reset)) throw EpisodeError("call of " + service.getService() + " failed");
   if (!reset.response.ok)
     throw EpisodeError(service.getService() + " refused episode " + std::to_string(spec.episode) +
                        ": " + reset.response.message);
+  if (reset.response.steps == 0)
+    throw EpisodeError(service.getService() + " answered episode " + std::to_string(spec.episode) +
+                       " with steps = 0");
+  return reset.response;
 }
 
 void EpisodeClient::stop() {
@@ -62,14 +72,17 @@ PlayedEpisode EpisodeClient::play(const EpisodeSpec& spec) {
     std::lock_guard<std::mutex> lock(mutex_);
     if (stopped_) throw EpisodeError("stopped before episode " + std::to_string(spec.episode));
     episode_ = spec.episode;
-    rewards_.clear();
-    received_.clear();
+    steps_.clear();
     controller_.clear();
     transitions_.clear();
     ended_ = false;
   }
-  reset(reference_reset_, spec);
-  reset(plant_reset_, spec);  // the plant publishes step 0 before it answers
+  const ResetEpisode::Response reference = reset(reference_reset_, spec, {});
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    steps_.resize(reference.steps + 1);
+  }
+  reset(plant_reset_, spec, reference);  // the plant publishes step 0 before it answers
 
   std::unique_lock<std::mutex> lock(mutex_);
   // In slices, so a shutdown (roslaunch ending the graph when a required
@@ -85,45 +98,61 @@ PlayedEpisode EpisodeClient::play(const EpisodeSpec& spec) {
   if (!completed && !ros::ok())
     throw EpisodeError("episode " + std::to_string(spec.episode) +
                        ": the node was shut down before it ended");
-  if (!completed)
+  if (!completed) {
+    const std::string missing = missingInput();
     throw EpisodeError("episode " + std::to_string(spec.episode) + " did not end within " +
                        std::to_string(episode_timeout_.toSec()) + " s (" +
-                       std::to_string(std::count(received_.begin(), received_.end(), true)) +
-                       " steps, " + std::to_string(transitions_.size()) + " transitions received" +
+                       (ended_ ? "" : "no final ShaftSpeeds, ") +
+                       (missing.empty() ? "" : missing + ", ") +
+                       std::to_string(transitions_.size()) + " transitions received" +
                        (controller_.empty() ? ", no ClutchTorque)" : ")"));
-  const auto missing = std::find(received_.begin(), received_.end(), false);
-  if (missing != received_.end())
-    throw EpisodeError("episode " + std::to_string(spec.episode) + ": no ShaftSpeeds of step " +
-                       std::to_string(missing - received_.begin() + 1));
-  PlayedEpisode played{rewards_, controller_, {}};
+  }
+  PlayedEpisode played{rewards(), controller_, {}};
   for (auto& [step, transition] : transitions_) played.transitions.push_back(std::move(transition));
   return played;
 }
 
 bool EpisodeClient::complete() const {
-  // The ClutchTorque messages come on their own connection and may trail the
-  // final ShaftSpeeds: wait for the controller's name too.
-  if (!ended_ || controller_.empty()) return false;
+  // Torques, horizons and transitions come on their own connections and may
+  // trail the final ShaftSpeeds: wait for all of them.
+  if (!ended_ || controller_.empty() || !missingInput().empty()) return false;
   if (!collect_transitions_) return true;
-  const std::size_t steps = rewards_.size();
+  const std::size_t steps = steps_.size() - 1;
   return transitions_.size() == steps && (steps == 0 || transitions_.rbegin()->first == steps - 1);
+}
+
+std::string EpisodeClient::missingInput() const {
+  for (std::size_t k = 1; k < steps_.size(); ++k) {
+    if (!steps_[k].speeds) return "no ShaftSpeeds of step " + std::to_string(k);
+    if (!steps_[k].reference) return "no ReferenceHorizon of step " + std::to_string(k);
+  }
+  return "";
+}
+
+std::vector<double> EpisodeClient::rewards() const {
+  std::vector<double> rewards;
+  for (std::size_t k = 1; k < steps_.size(); ++k) {
+    const ShaftSpeeds& speeds = *steps_[k].speeds;
+    rewards.push_back(trackingReward(speeds.w_in, *steps_[k].reference, speeds.clutch_torque,
+                                     reward_beta_, speeds.input_torque));
+  }
+  return rewards;
 }
 
 void EpisodeClient::onSpeeds(const ShaftSpeeds::ConstPtr& speeds) {
   std::lock_guard<std::mutex> lock(mutex_);
-  if (speeds->episode != episode_) return;
-  if (speeds->step > 0) {
-    if (speeds->step > rewards_.size()) {
-      rewards_.resize(speeds->step);
-      received_.resize(speeds->step, false);
-    }
-    rewards_[speeds->step - 1] = speeds->reward;
-    received_[speeds->step - 1] = true;
-  }
-  if (speeds->episode_end) {
-    ended_ = true;
-    episode_ended_.notify_one();
-  }
+  if (speeds->episode != episode_ || speeds->step >= steps_.size()) return;
+  steps_[speeds->step].speeds = *speeds;
+  if (speeds->episode_end) ended_ = true;
+  episode_ended_.notify_one();
+}
+
+void EpisodeClient::onHorizon(const ReferenceHorizon::ConstPtr& horizon) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (horizon->episode != episode_ || horizon->step >= steps_.size() || horizon->values.empty())
+    return;
+  steps_[horizon->step].reference = horizon->values.front();
+  episode_ended_.notify_one();
 }
 
 void EpisodeClient::onTransition(const Transition::ConstPtr& transition) {

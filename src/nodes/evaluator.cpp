@@ -7,6 +7,7 @@
 #include "ppo_tracking/control/evaluation.hpp"
 #include "ppo_tracking/control/evaluation_progress.hpp"
 #include "ppo_tracking/io/atomic_file.hpp"
+#include "ppo_tracking/nodes/experiment_library.hpp"
 #include "ppo_tracking/nodes/node_main.hpp"
 
 namespace ppo_tracking::nodes {
@@ -23,7 +24,8 @@ EvaluatorNode::EvaluatorNode(ros::NodeHandle& handle, const ParameterReader& par
       first_episode_(parameters.integer("first_episode", 1, 1000000000, 1)),
       output_(parameters.text("output", "")),
       start_timeout_(parameters.seconds("start_timeout", 60.0)),
-      client_(handle, ros::WallDuration(parameters.seconds("episode_timeout", 10.0))) {}
+      client_(handle, ros::WallDuration(parameters.seconds("episode_timeout", 10.0)),
+              loadExperimentParameter(parameters).config().reward_beta) {}
 
 int EvaluatorNode::run() {
   // Without ~output nothing is kept, so nothing resumes.

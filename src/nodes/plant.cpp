@@ -133,7 +133,7 @@ void PlantNode::advance(double capacity_torque) {
   const StepOutcome outcome = environment_->advance(capacity_torque);
   torque_of_step_.reset();
   statistics_.stepped();
-  publishSpeeds(outcome.reward);
+  publishSpeeds(outcome.clutch_torque);
 }
 
 ros::Time PlantNode::advanceClock() {
@@ -144,7 +144,7 @@ ros::Time PlantNode::advanceClock() {
   return clock.clock;
 }
 
-void PlantNode::publishSpeeds(double reward) {
+void PlantNode::publishSpeeds(double clutch_torque) {
   const DriveTrainState<double>& state = environment_->state();
   ShaftSpeeds speeds;
   speeds.header.stamp = realtime_ ? ros::Time::now() : advanceClock();
@@ -154,7 +154,8 @@ void PlantNode::publishSpeeds(double reward) {
   speeds.w_out = state.output_speed;
   speeds.slip = environment_->driveTrain().slip(state);
   speeds.lagged_torque = state.lagged_torque;
-  speeds.reward = reward;
+  speeds.clutch_torque = clutch_torque;
+  speeds.input_torque = environment_->driveTrain().parameters().input_torque;
   speeds.episode_end = environment_->finished();
   last_published_ = ros::WallTime::now();
   speeds_.publish(boost::make_shared<ShaftSpeeds>(std::move(speeds)));

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <optional>
 
 #include "ppo_tracking/io/config_section.hpp"
 
@@ -53,13 +54,23 @@ EpisodeRequest ResetEpisodeServer::resolve(const ResetEpisode::Request& request)
   if (request.episode == episode_)
     throw ResetRefused("episode not new",
                        "episode " + std::to_string(request.episode) + " is the current episode");
+  std::optional<Reference> reference;
   try {
-    return {*experiment,
-            referenceOfSet(*experiment, request.reference_set, request.reference_index),
-            request.episode};
+    reference = referenceOfSet(*experiment, request.reference_set, request.reference_index);
   } catch (const std::exception& e) {
     throw ResetRefused("invalid reference", e.what());
   }
+  const auto steps = static_cast<std::uint32_t>(reference->steps());
+  if (request.steps != 0 && request.steps != steps)
+    throw ResetRefused("reference mismatch", "steps = " + std::to_string(request.steps) +
+                                                 ", but this reference of " + name + " has " +
+                                                 std::to_string(steps));
+  if (request.steps != 0 && request.initial_input_speed != reference->initialInputSpeed())
+    throw ResetRefused("reference mismatch",
+                       "initial_input_speed = " + std::to_string(request.initial_input_speed) +
+                           " rad/s, but this reference of " + name + " starts from " +
+                           std::to_string(reference->initialInputSpeed()));
+  return {*experiment, std::move(*reference), request.episode};
 }
 
 bool ResetEpisodeServer::serve(ResetEpisode::Request& request, ResetEpisode::Response& response) {
@@ -70,6 +81,7 @@ bool ResetEpisodeServer::serve(ResetEpisode::Request& request, ResetEpisode::Res
     episode_ = episode.episode;
     response.ok = true;
     response.steps = static_cast<std::uint32_t>(episode.reference.steps());
+    response.initial_input_speed = episode.reference.initialInputSpeed();
     response.message = "episode " + std::to_string(episode_) + ": " + episode.experiment.name() +
                        ", " + request.reference_set + " reference " +
                        std::to_string(request.reference_index) + ", " +

@@ -71,7 +71,7 @@ TrainerNode::TrainerNode(ros::NodeHandle& handle, const ParameterReader& paramet
       experiment_(nominalExperiment(parameters)),
       start_timeout_(parameters.seconds("start_timeout", 60.0)),
       client_(handle, ros::WallDuration(parameters.seconds("episode_timeout", 10.0)),
-              /*collect_transitions=*/true),
+              experiment_.config().reward_beta, /*collect_transitions=*/true),
       handle_(handle) {}
 
 int TrainerNode::run() {
@@ -139,9 +139,9 @@ void TrainerNode::trainEpisode(TrainingRun& run) {
   for (const Transition& transition : played.transitions) {
     argument_ = Eigen::Map<const Eigen::VectorXf>(transition.argument.data(), dimension);
     next_argument_ = Eigen::Map<const Eigen::VectorXf>(transition.next_argument.data(), dimension);
-    run.addTransition(argument_, transition.action, static_cast<float>(transition.reward),
-                      next_argument_, transition.log_probability,
-                      static_cast<int>(transition.step));
+    run.addTransition(argument_, transition.action,
+                      static_cast<float>(played.rewards[transition.step]), next_argument_,
+                      transition.log_probability, static_cast<int>(transition.step));
   }
   run.setExplorationState(streamState(played.transitions.back().exploration_state));
   run.endEpisode(episodicReward(played));

@@ -56,7 +56,6 @@ void TransitionRecorder::complete(const ShaftSpeeds& speeds,
     return;
   }
   transition.header = speeds.header;
-  transition.reward = speeds.reward;
   transition.next_argument = next_argument;
   transition.episode_end = speeds.episode_end;
   if (!waitForSubscribers(publisher_, expected_subscribers_, peer_timeout_))

@@ -49,10 +49,14 @@ std::unique_ptr<Controller> headlessController(const ParameterReader& parameters
   if (controller == "deployed")
     return std::make_unique<GeneratedPolicyController>(
         DEPLOYED_POLICY_ARGUMENT, DEPLOYED_POLICY_HORIZON, &deployed_policy_capacity_torque);
+  // A committed policy (~weights_file), or one trained here.
   const TemporaryDirectory directory;
-  const std::string path = directory.path("policy.weights");
-  writeWeightsFile(path, test::trainedWeights(experiment, parameters.text("argument"),
-                                              parameters.text("ppo_config"), 2));
+  std::string path = parameters.text("weights_file", "");
+  if (path.empty()) {
+    path = directory.path("policy.weights");
+    writeWeightsFile(path, test::trainedWeights(experiment, parameters.text("argument"),
+                                                parameters.text("ppo_config"), 2));
+  }
   EXPECT_TRUE(ros::service::waitForService("/ppo_policy/load_policy", 20000));
   const LoadPolicy::Response loaded = test::loadPolicy(path);
   EXPECT_TRUE(loaded.ok) << loaded.message;
@@ -88,15 +92,30 @@ void expectTheEnginesScores(const ParameterReader& parameters, const Experiment&
   ::testing::Test::RecordProperty("max_relative_reward_difference_to_the_engine", difference);
 }
 
+// The tolerance of a step's reward: none, unless the plant is an external
+// one (~external_plant) and the core was built with fused multiply-add
+// (PPO_TRACKING_NATIVE on an FMA machine): GCC then contracts the drive
+// train's a * b + c into one rounding where the external plant (Python's
+// floats) rounds twice, which flips the last bit of a state now and then.
+double rewardTolerance(const ParameterReader& parameters) {
+#ifdef __FMA__
+  if (parameters.boolean("external_plant", false)) return 1e-12;
+#else
+  (void)parameters;
+#endif
+  return 0.0;
+}
+
 TEST(GraphEquality, RewardsMatchTheHeadlessRunBitwise) {
   const ParameterReader parameters(ros::NodeHandle("~"));
+  const double tolerance = rewardTolerance(parameters);
   const Experiment experiment = nodes::loadExperimentParameter(parameters);
   const std::unique_ptr<Controller> controller = headlessController(parameters, experiment);
   const std::vector<Reference> references = experiment.testReferences();
   const int episodes = parameters.integer("episodes", 1, experiment.config().test_references);
   TrackingEnvironment environment = experiment.makeEnvironment();
 
-  EpisodeClient client(ros::NodeHandle(), ros::WallDuration(10.0));
+  EpisodeClient client(ros::NodeHandle(), ros::WallDuration(10.0), experiment.config().reward_beta);
   client.waitForServices(ros::WallDuration(20.0));
   double max_difference = 0.0;
   std::vector<double> episodic_rewards;
@@ -108,11 +127,13 @@ TEST(GraphEquality, RewardsMatchTheHeadlessRunBitwise) {
     ASSERT_EQ(played.rewards.size(), headless.reward.size()) << "episode " << i;
     double episodic_reward = 0.0;
     for (std::size_t k = 0; k < played.rewards.size(); ++k) {
-      EXPECT_EQ(played.rewards[k], headless.reward[k]) << "test reference " << i << " step " << k;
+      EXPECT_NEAR(played.rewards[k], headless.reward[k], tolerance)
+          << "test reference " << i << " step " << k;
       max_difference = std::max(max_difference, std::abs(played.rewards[k] - headless.reward[k]));
       episodic_reward += played.rewards[k];
     }
-    EXPECT_EQ(episodic_reward, headless.episodic_reward) << "test reference " << i;
+    EXPECT_NEAR(episodic_reward, headless.episodic_reward, tolerance * played.rewards.size())
+        << "test reference " << i;
     episodic_rewards.push_back(episodic_reward);
   }
   ROS_INFO("%s on %d test references of %s: max |reward difference| ROS vs headless = %.3g",

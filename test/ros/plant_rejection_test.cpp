@@ -50,12 +50,15 @@ class PlantRejection : public ::testing::Test {
     headless_->reset(experiment.testReferences()[0]);
   }
 
-  static bool reset(const std::string& experiment, std::uint32_t episode, std::string& message) {
+  static bool reset(const std::string& experiment, std::uint32_t episode, std::string& message,
+                    std::uint32_t steps = 0, double initial_input_speed = 0.0) {
     ResetEpisode call;
     call.request.experiment = experiment;
     call.request.reference_set = "test";
     call.request.reference_index = 0;
     call.request.episode = episode;
+    call.request.steps = steps;
+    call.request.initial_input_speed = initial_input_speed;
     EXPECT_TRUE(ros::service::call("/plant/reset_episode", call));
     message = call.response.message;
     return call.response.ok;
@@ -76,10 +79,11 @@ class PlantRejection : public ::testing::Test {
     send(episode_, step, capacity_torque);
     const std::optional<ShaftSpeeds> speeds = speeds_->waitFor(episode_, step + 1, kTimeout);
     ASSERT_TRUE(speeds) << "no ShaftSpeeds of step " << step + 1;
-    const double reward = headless_->advance(capacity_torque).reward;
+    const double clutch_torque = headless_->advance(capacity_torque).clutch_torque;
     EXPECT_EQ(speeds->w_in, headless_->state().input_speed);
     EXPECT_EQ(speeds->w_out, headless_->state().output_speed);
-    EXPECT_EQ(speeds->reward, reward);
+    EXPECT_EQ(speeds->clutch_torque, clutch_torque);
+    EXPECT_EQ(speeds->input_torque, headless_->driveTrain().parameters().input_torque);
   }
 
   void expectRejected(std::uint32_t episode, std::uint32_t step, double capacity_torque,
@@ -149,6 +153,23 @@ TEST_F(PlantRejection, ResetWithUnknownExperiment) {
   EXPECT_NE(message.find("no_such_experiment"), std::string::npos) << message;
   EXPECT_EQ(test::rejections(test::statistics(kStatistics), "unknown experiment"), before + 1);
   // The plant is still in its episode, at step 0.
+  expectValidStep(0, 20.0);
+}
+
+// The K and w_in,0 a driver took from the reference node must be the plant's.
+TEST_F(PlantRejection, ResetWithAnotherReferencesEpisode) {
+  const std::uint64_t before =
+      test::rejections(test::statistics(kStatistics), "reference mismatch");
+  std::string message;
+  EXPECT_FALSE(reset("", episode_ + 1, message, 99, 209.0));
+  EXPECT_NE(message.find("steps = 99, but this reference of smooth has 100"), std::string::npos)
+      << message;
+  EXPECT_FALSE(reset("", episode_ + 1, message, 100, 210.0));
+  EXPECT_NE(message.find("initial_input_speed = 210.000000 rad/s, but this reference of smooth "
+                         "starts from 209.000000"),
+            std::string::npos)
+      << message;
+  EXPECT_EQ(test::rejections(test::statistics(kStatistics), "reference mismatch"), before + 2);
   expectValidStep(0, 20.0);
 }
 

@@ -38,12 +38,11 @@ struct Step {
   double w_in;
   double w_out;
   double lagged_torque;
-  double reward;  // r_k-1
   double reference[2];
 };
-constexpr Step kSteps[] = {{209.3, 10.0, 20.0, 0.0, {209.1, 209.4}},
-                           {209.2, 10.01, 21.0, -0.01, {209.4, 209.5}},
-                           {209.6, 10.02, 22.0, -0.02, {209.5, 209.3}}};
+constexpr Step kSteps[] = {{209.3, 10.0, 20.0, {209.1, 209.4}},
+                           {209.2, 10.01, 21.0, {209.4, 209.5}},
+                           {209.6, 10.02, 22.0, {209.5, 209.3}}};
 
 class PolicyRejection : public ::testing::Test {
  protected:
@@ -90,7 +89,6 @@ class PolicyRejection : public ::testing::Test {
     speeds.w_in = kSteps[step].w_in;
     speeds.w_out = kSteps[step].w_out;
     speeds.lagged_torque = kSteps[step].lagged_torque;
-    speeds.reward = kSteps[step].reward;
     speeds.episode_end = step + 1 == std::size(kSteps);
     speeds_.publish(speeds);
     ReferenceHorizon horizon;
@@ -175,7 +173,6 @@ TEST_F(PolicyRejection, ActsWithTheMeanAndPublishesTransitions) {
     ASSERT_TRUE(transition) << "no Transition of step " << k;
     EXPECT_EQ(transition->argument, arguments[k]);
     EXPECT_EQ(transition->next_argument, arguments[k + 1]);
-    EXPECT_EQ(transition->reward, kSteps[k + 1].reward);
     EXPECT_EQ(transition->episode_end, k == 1);
     EXPECT_FALSE(transition->exploring);
   }

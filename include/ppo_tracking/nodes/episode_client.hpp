@@ -10,11 +10,14 @@
 #include <cstdint>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "ppo_tracking/ClutchTorque.h"
+#include "ppo_tracking/ReferenceHorizon.h"
+#include "ppo_tracking/ResetEpisode.h"
 #include "ppo_tracking/ShaftSpeeds.h"
 #include "ppo_tracking/Transition.h"
 
@@ -33,7 +36,7 @@ struct EpisodeSpec {
 };
 
 struct PlayedEpisode {
-  std::vector<double> rewards;          // r_0 .. r_K-1 as the plant reported them
+  std::vector<double> rewards;          // r_0 .. r_K-1 (trackingReward of each step)
   std::string controller;               // the name on the episode's ClutchTorque messages
   std::vector<Transition> transitions;  // steps 0 .. K-1, when the client collects them
 };
@@ -42,15 +45,19 @@ struct PlayedEpisode {
 double episodicReward(const PlayedEpisode& episode);
 
 // Plays episodes through the graph: resets the reference node, then the
-// plant (services reference/reset_episode and plant/reset_episode), and
-// collects the rewards the plant publishes until the episode ends; with
-// `collect_transitions` also the Transition of every step (the PPO policy
-// node publishes them on `transitions`). Runs its own callback thread, so
-// play() may block the caller's.
+// plant with the reference's K and w_in,0 (services reference/reset_episode
+// and plant/reset_episode), and collects the ShaftSpeeds and ReferenceHorizon of
+// every step until the episode ends. r_k-1 is computed where the two of step
+// k meet, with the same trackingReward the headless TrackingEnvironment
+// uses: a plant needs no reference, and a replaced reference node's values
+// are the ones rewarded. With `collect_transitions` also the Transition of
+// every step (the PPO policy node publishes them on `transitions`). Runs its
+// own callback thread, so play() may block the caller's.
 class EpisodeClient {
  public:
+  // `reward_beta`: the experiment's beta of trackingReward.
   EpisodeClient(const ros::NodeHandle& handle, ros::WallDuration episode_timeout,
-                bool collect_transitions = false);
+                double reward_beta, bool collect_transitions = false);
 
   // Connects to the reset services, before the first play(); throws
   // std::runtime_error when one is not there within the timeout.
@@ -63,27 +70,39 @@ class EpisodeClient {
   void stop();
 
  private:
-  void reset(ros::ServiceClient& service, const EpisodeSpec& spec);
+  // `reference`: the reference node's answer the plant's episode must
+  // follow (K and w_in,0), empty (steps 0) for the reference node itself.
+  ResetEpisode::Response reset(ros::ServiceClient& service, const EpisodeSpec& spec,
+                               const ResetEpisode::Response& reference);
   void onSpeeds(const ShaftSpeeds::ConstPtr& speeds);
+  void onHorizon(const ReferenceHorizon::ConstPtr& horizon);
   void onTorque(const ClutchTorque::ConstPtr& torque);
   void onTransition(const Transition::ConstPtr& transition);
-  bool complete() const;  // ended, a torque seen, and every transition in
+  bool complete() const;             // ended, a torque seen, and every transition in
+  std::string missingInput() const;  // the first step without speeds or horizon; empty: none
+  std::vector<double> rewards() const;
 
   ros::CallbackQueue queue_;
   ros::NodeHandle handle_;
   ros::WallDuration episode_timeout_;
+  double reward_beta_;
   bool collect_transitions_;
   ros::ServiceClient reference_reset_;
   ros::ServiceClient plant_reset_;
   ros::Subscriber speeds_;
+  ros::Subscriber horizon_;
   ros::Subscriber torque_;
   ros::Subscriber transition_;
 
   std::mutex mutex_;  // guards the episode below, written by the callback thread
   std::condition_variable episode_ended_;
   std::uint32_t episode_ = 0;
-  std::vector<double> rewards_;  // index k - 1: r_k-1, from the ShaftSpeeds of step k
-  std::vector<bool> received_;
+  // Index k of step k = 0 .. K; what r_k-1 needs of its two messages.
+  struct StepInputs {
+    std::optional<ShaftSpeeds> speeds;
+    std::optional<double> reference;  // r_k, the horizon's first value
+  };
+  std::vector<StepInputs> steps_;
   std::string controller_;
   std::map<std::uint32_t, Transition> transitions_;  // by step
   bool ended_ = false;

@@ -17,8 +17,9 @@
 namespace ppo_tracking::nodes {
 
 // The drive train in the loop. Owns a TrackingEnvironment, publishes the
-// ShaftSpeeds of every step and applies the ClutchTorque a controller sends
-// for exactly that (episode, step). Lock-step (default): advances once per
+// ShaftSpeeds of every step (the state and the torques that led to it, no
+// reward) and applies the ClutchTorque a controller sends for exactly that
+// (episode, step). Lock-step (default): advances once per
 // valid torque and publishes /clock. Real time (~realtime): advances on a
 // wall timer of period dT with the latest valid torque and counts missed
 // deadlines. Invalid torques (non-finite, negative, above
@@ -44,7 +45,7 @@ class PlantNode {
   void onStepWatch(const ros::WallTimerEvent& event);
   void advance(double capacity_torque);
   ros::Time advanceClock();
-  void publishSpeeds(double reward);
+  void publishSpeeds(double clutch_torque);  // T_cl of the step that led here
 
   const bool realtime_;
   const std::uint32_t expected_subscribers_;

@@ -40,7 +40,9 @@ struct EpisodeRequest {
 // an experiment of ~config_dir/experiments/ by its stem, never a path. The
 // new episode's index must differ from the current one (any other index: a
 // relaunched driver starts again at 1, and a bogus index disables nothing),
-// so messages of the previous episode are recognisably stale. Refusals and
+// so messages of the previous episode are recognisably stale; a request's
+// `steps` and `initial_input_speed`, unless steps is 0, must be the
+// reference's. Refusals and
 // any other error are counted, logged and answered with ok = false; the
 // node keeps its current episode.
 class ResetEpisodeServer {
