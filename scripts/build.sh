@@ -9,6 +9,11 @@ export PATH=/usr/bin:$PATH
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 ws="$root/build/.ws"
 mkdir -p "$ws/src"
+# catkin writes the test environment (build/catkin_generated/setup_cached.sh,
+# which ctest runs every test under) at the first configure, with only the
+# folders that exist then: without this one the rospy nodes of the tests
+# would not find the package's generated Python messages.
+mkdir -p "$ws/devel/lib/python3/dist-packages"
 touch "$root/build/CATKIN_IGNORE"
 ln -sfn "$root" "$ws/src/ppo_tracking"
 catkin_make -C "$ws" -DCMAKE_BUILD_TYPE=Release "$@"
