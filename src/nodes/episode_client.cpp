@@ -144,7 +144,7 @@ void EpisodeClient::onSpeeds(const ShaftSpeeds::ConstPtr& speeds) {
   if (speeds->episode != episode_ || speeds->step >= steps_.size()) return;
   steps_[speeds->step].speeds = *speeds;
   if (speeds->episode_end) ended_ = true;
-  episode_ended_.notify_one();
+  notifyIfEnded();
 }
 
 void EpisodeClient::onHorizon(const ReferenceHorizon::ConstPtr& horizon) {
@@ -152,21 +152,25 @@ void EpisodeClient::onHorizon(const ReferenceHorizon::ConstPtr& horizon) {
   if (horizon->episode != episode_ || horizon->step >= steps_.size() || horizon->values.empty())
     return;
   steps_[horizon->step].reference = horizon->values.front();
-  episode_ended_.notify_one();
+  notifyIfEnded();
 }
 
 void EpisodeClient::onTransition(const Transition::ConstPtr& transition) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (transition->episode != episode_) return;
   transitions_[transition->step] = *transition;
-  episode_ended_.notify_one();
+  notifyIfEnded();
 }
 
 void EpisodeClient::onTorque(const ClutchTorque::ConstPtr& torque) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (torque->episode != episode_ || !controller_.empty()) return;
   controller_ = torque->controller;
-  episode_ended_.notify_one();
+  notifyIfEnded();
+}
+
+void EpisodeClient::notifyIfEnded() {
+  if (ended_) episode_ended_.notify_one();
 }
 
 }  // namespace ppo_tracking::nodes

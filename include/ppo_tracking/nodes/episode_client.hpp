@@ -81,6 +81,10 @@ class EpisodeClient {
   bool complete() const;             // ended, a torque seen, and every transition in
   std::string missingInput() const;  // the first step without speeds or horizon; empty: none
   std::vector<double> rewards() const;
+  // Wakes play() once the final state is in: before it the episode cannot
+  // be complete, and a wake-up per message (four per lock-step step) takes
+  // CPU from the loop itself.
+  void notifyIfEnded();
 
   ros::CallbackQueue queue_;
   ros::NodeHandle handle_;
