@@ -60,8 +60,10 @@ class Experiment {
 
   Reference trainingReference(int episode) const;
   Reference evaluationReference(int run) const;
-  // `count` evaluation references of run `run`: (evaluation, run) for one,
-  // else (evaluation, run * count + i), disjoint between runs.
+  // The first `count` evaluation references of run `run`: the first is the
+  // paper's evaluationReference(run), reference i >= 1 is (s_run, i - 1)
+  // with s_run drawn from (evaluation seed, run). Nested: the first K of a
+  // larger count are the K of a smaller one.
   std::vector<Reference> evaluationReferences(int run, int count) const;
   std::vector<Reference> trainingReferences() const;
   std::vector<Reference> testReferences() const;

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "ppo_tracking/io/config_section.hpp"
+#include "ppo_tracking/random.hpp"
 
 namespace ppo_tracking {
 
@@ -172,10 +173,11 @@ Reference Experiment::evaluationReference(int run) const {
 }
 
 std::vector<Reference> Experiment::evaluationReferences(int run, int count) const {
-  if (count == 1) return {evaluationReference(run)};
-  std::vector<Reference> references;
-  for (int i = 0; i < count; ++i)
-    references.push_back(references_->generate(config_.seeds.evaluation, run * count + i));
+  std::vector<Reference> references{evaluationReference(run)};
+  const std::uint64_t run_seed =
+      Random(config_.seeds.evaluation, static_cast<std::uint64_t>(run)).next();
+  for (int i = 1; i < count; ++i)
+    references.push_back(references_->generate(run_seed, static_cast<std::uint64_t>(i - 1)));
   return references;
 }
 

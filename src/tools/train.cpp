@@ -54,11 +54,7 @@ int main(int argc, char** argv) {
       options.config.training.evaluation_references = o.evaluation_references;
     const int runs = o.runs > 0 ? o.runs : options.config.training.runs;
 
-    std::vector<TrainingJob> jobs = trainingJobs(o, runs);
-    const auto slash = o.shard.find('/');
-    if (slash == std::string::npos) throw CommandLineError("--shard: expected i/n, got " + o.shard);
-    jobs = selectShard(jobs, parseInteger(o.shard.substr(0, slash), "--shard"),
-                       parseInteger(o.shard.substr(slash + 1), "--shard"));
+    const std::vector<TrainingJob> jobs = shardOf(trainingJobs(o, runs), o.shard);
     for (const TrainingJob& job : jobs) Experiment::load(options.config_dir, job.experiment);
     std::printf("train: %zu run(s) of %d episodes x %d epochs, %d in parallel, results in %s/\n",
                 jobs.size(), options.config.training.episodes,

@@ -86,18 +86,16 @@ void declareOptions(CLI::App& app, ExportPolicyOptions& o) {
       ->capture_default_str();
 }
 
-void declareOptions(CLI::App& app, TrainOptions& o) {
-  app.description(
-      "Trains PPO runs of the paper's protocol. Finished runs are skipped, interrupted runs "
-      "resume from their checkpoint.");
-  app.add_option("--experiment", o.experiment, "experiment name or YAML path (ignored with --plan)")
+namespace {
+
+// The options that name runs and where they train, shared by train and
+// best_actor_study.
+void declareRunSelection(CLI::App& app, TrainOptions& o) {
+  app.add_option("--experiment", o.experiment, "experiment name or YAML path")
       ->capture_default_str();
   app.add_option("--arguments", o.arguments,
                  "comma-separated argument layouts: CPPO, GPPO<N>, RPPO<N>, SPPO<N>")
       ->capture_default_str();
-  app.add_option("--plan", o.plan,
-                 "'paper': every row of the paper's three tables; 'beyond': the rows beyond the "
-                 "paper (SPPO, robust training)");
   app.add_option("--runs", o.runs, "runs per row (default: training.runs of the PPO config)")
       ->check(CLI::PositiveNumber);
   app.add_option("--first-run", o.first_run,
@@ -106,18 +104,49 @@ void declareOptions(CLI::App& app, TrainOptions& o) {
       ->check(CLI::Range(0, kMaxRunIndex));
   app.add_option("--episodes", o.episodes, "episodes per run (default: training.episodes)")
       ->check(CLI::PositiveNumber);
+  app.add_option("--shard", o.shard, "i/n: train jobs i, i+n, i+2n, ... of the list")
+      ->capture_default_str();
+  declareConfigDir(app, o.config_dir, "plant.yaml, ppo.yaml, experiments/");
+  app.add_option("--ppo-config", o.ppo_config, "PPO config YAML (default: <config-dir>/ppo.yaml)");
+  app.add_option("--results", o.results, "results folder")->capture_default_str();
+}
+
+}  // namespace
+
+void declareOptions(CLI::App& app, TrainOptions& o) {
+  app.description(
+      "Trains PPO runs of the paper's protocol. Finished runs are skipped, interrupted runs "
+      "resume from their checkpoint.");
+  declareRunSelection(app, o);
+  app.add_option("--plan", o.plan,
+                 "'paper': every row of the paper's three tables; 'beyond': the rows beyond the "
+                 "paper (SPPO, robust training); either replaces --experiment and --arguments");
   app.add_option("--evaluation-references", o.evaluation_references,
                  "evaluation references the best actor is chosen by (default: "
                  "training.evaluation_references, 1 as in the paper)")
       ->check(CLI::PositiveNumber);
-  app.add_option("--shard", o.shard, "i/n: train jobs i, i+n, i+2n, ... of the list")
-      ->capture_default_str();
   app.add_option("--jobs", o.jobs, "runs trained in parallel (one thread each)")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  declareConfigDir(app, o.config_dir, "plant.yaml, ppo.yaml, experiments/");
-  app.add_option("--ppo-config", o.ppo_config, "PPO config YAML (default: <config-dir>/ppo.yaml)");
-  app.add_option("--results", o.results, "results folder")->capture_default_str();
+}
+
+void declareOptions(CLI::App& app, BestActorStudyOptions& o) {
+  app.description(
+      "Trains runs of the paper's protocol and chooses each run's best actor by 1, 5, 10, ... "
+      "evaluation references at once; writes best_actor_study.json per run. Finished runs are "
+      "skipped; an interrupted run starts again.");
+  o.runs.results = "results_best_actor";
+  declareRunSelection(app, o.runs);
+  app.add_option("--counts", o.counts,
+                 "comma-separated numbers K of evaluation references, each >= 1")
+      ->capture_default_str();
+}
+
+std::vector<TrainingJob> shardOf(const std::vector<TrainingJob>& jobs, const std::string& shard) {
+  const auto slash = shard.find('/');
+  if (slash == std::string::npos) throw CommandLineError("--shard: expected i/n, got " + shard);
+  return selectShard(jobs, parseInteger(shard.substr(0, slash), "--shard"),
+                     parseInteger(shard.substr(slash + 1), "--shard"));
 }
 
 std::vector<TrainingJob> trainingJobs(const TrainOptions& o, int runs) {

@@ -61,6 +61,12 @@ struct TrainOptions {
 };
 void declareOptions(CLI::App& app, TrainOptions& options);
 
+struct BestActorStudyOptions {
+  TrainOptions runs;  // the runs (no --plan, --jobs or --evaluation-references)
+  std::string counts = "1,5,10";
+};
+void declareOptions(CLI::App& app, BestActorStudyOptions& options);
+
 struct ExportPolicyOptions {
   std::string weights;
   std::string c;     // folder for <name>.h and <name>.c; empty: no C
@@ -74,5 +80,7 @@ void declareOptions(CLI::App& app, ExportPolicyOptions& options);
 // name, before --shard. Run indices stay in [0, kMaxRunIndex]; an argument
 // layout named twice is an error (two writers of one run folder).
 std::vector<TrainingJob> trainingJobs(const TrainOptions& options, int runs);
+// The jobs of --shard i/n among `jobs`.
+std::vector<TrainingJob> shardOf(const std::vector<TrainingJob>& jobs, const std::string& shard);
 
 }  // namespace ppo_tracking

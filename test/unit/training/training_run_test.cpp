@@ -10,24 +10,14 @@
 #include "ppo_tracking/training/run_files.hpp"
 #include "ppo_tracking/training/training_run.hpp"
 #include "ppo_tracking/training/training_sweep.hpp"
+#include "tiny_ppo_config.hpp"
 
 namespace ppo_tracking {
 namespace {
 
 Experiment smooth() { return Experiment::load(testing::configDir(), "smooth"); }
 
-// Small networks and few epochs: the same code paths as the paper's
-// protocol, fast enough to run many times.
-PpoConfig tinyConfig() {
-  PpoConfig c = loadPpoConfig(testing::configDir() + "/ppo.yaml");
-  c.agent.actor_hidden_sizes = {16, 8};
-  c.agent.critic_hidden_sizes = {16, 8};
-  c.training.episodes = 6;
-  c.training.epochs_per_episode = 5;
-  c.training.evaluation_period = 2;
-  c.training.checkpoint_period = 2;
-  return c;
-}
+PpoConfig tinyConfig() { return testing::tinyPpoConfig(); }
 
 ArgumentLayout layout(const Experiment& e, const std::string& name) {
   return ArgumentLayout::parse(name, e.plant().operating_point);
@@ -126,8 +116,15 @@ TEST(TrainingRun, SeveralEvaluationReferencesChooseTheBestActorByTheirMean) {
   EXPECT_EQ(run.untrainedEvaluation(), sum / 3);
   EXPECT_NE(references[0].at(50), references[1].at(50));
   EXPECT_NE(references[0].at(50), e.evaluationReferences(3, 3)[0].at(50));
-  // One reference is the paper's: the run's own evaluation reference.
+  // The first is the paper's, the run's own evaluation reference; a larger
+  // count extends a smaller one.
   EXPECT_EQ(e.evaluationReferences(2, 1)[0].at(50), e.evaluationReference(2).at(50));
+  EXPECT_EQ(references[0].at(50), e.evaluationReference(2).at(50));
+  const std::vector<Reference> more = e.evaluationReferences(2, 5);
+  for (int i = 0; i < 3; ++i)
+    for (int k = 0; k < references[i].steps(); k += 7)
+      EXPECT_EQ(more[i].at(k), references[i].at(k));
+  EXPECT_NE(more[3].at(50), more[4].at(50));
 }
 
 TEST(TrainingRun, CheckpointOfAnotherLayoutOrDamagedFileIsRejected) {

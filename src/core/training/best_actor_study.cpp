@@ -1,0 +1,118 @@
+#include "ppo_tracking/training/best_actor_study.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <set>
+#include <stdexcept>
+#include <string>
+
+#include "../io/json_text.hpp"
+#include "ppo_tracking/control/evaluation.hpp"
+#include "ppo_tracking/io/atomic_file.hpp"
+#include "ppo_tracking/training/policy_controller.hpp"
+
+namespace ppo_tracking {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+void requireCounts(const std::vector<int>& counts) {
+  if (counts.empty()) throw std::invalid_argument("best-actor study: no reference counts");
+  std::set<int> seen;
+  for (int count : counts) {
+    if (count < 1)
+      throw std::invalid_argument("best-actor study: reference count " + std::to_string(count) +
+                                  " (expected >= 1)");
+    if (!seen.insert(count).second)
+      throw std::invalid_argument("best-actor study: reference count " + std::to_string(count) +
+                                  " given twice");
+  }
+}
+
+}  // namespace
+
+BestActorStudyResult studyBestActor(const Experiment& experiment, const ArgumentLayout& layout,
+                                    PpoConfig config, int run, const std::vector<int>& counts) {
+  requireCounts(counts);
+  const auto start = Clock::now();
+  config.training.evaluation_references = 1;
+  const int most = *std::max_element(counts.begin(), counts.end());
+  const std::vector<Reference> references = experiment.evaluationReferences(run, most);
+
+  TrainingRun training(experiment, layout, config, run);
+  BestActorStudyResult result;
+  result.untrained_evaluation = training.untrainedEvaluation();
+  for (int count : counts)
+    result.choices.push_back(
+        {count, 0, -std::numeric_limits<double>::infinity(), training.currentWeights(), {}});
+  std::vector<double> rewards(static_cast<std::size_t>(most));
+  double evaluation_seconds = 0.0;
+  long evaluation_episodes = 0;
+  while (!training.trainingDone()) {
+    training.trainEpisode();
+    const double own = training.curve().back().evaluation_reward;
+    if (std::isnan(own)) continue;
+    ++result.evaluations;
+    rewards[0] = own;
+    const auto evaluation_start = Clock::now();
+    for (int i = 1; i < most; ++i) rewards[i] = training.evaluate(references[i]);
+    evaluation_seconds += secondsSince(evaluation_start);
+    evaluation_episodes += most - 1;
+    for (BestActorChoice& choice : result.choices) {
+      // Summed in order, then divided: TrainingRun::evaluationReward's mean.
+      double sum = 0.0;
+      for (int i = 0; i < choice.references; ++i) sum += rewards[i];
+      const double mean = sum / choice.references;
+      if (mean > choice.best_evaluation) {
+        choice.best_evaluation = mean;
+        choice.best_episode = training.episodesDone();
+        choice.best = training.currentWeights();
+      }
+    }
+  }
+  for (BestActorChoice& choice : result.choices) {
+    PolicyController controller = makePolicyController(choice.best);
+    choice.test_rewards = scoreController(experiment, controller, experiment.testReferences());
+  }
+  result.episodes = training.episodesDone();
+  result.evaluation_episode_seconds =
+      evaluation_episodes > 0 ? evaluation_seconds / evaluation_episodes : 0.0;
+  result.seconds = secondsSince(start);
+  return result;
+}
+
+void writeBestActorStudy(const std::string& path, const std::string& experiment,
+                         const std::string& argument, int run, const BestActorStudyResult& result) {
+  nlohmann::ordered_json json;
+  json["experiment"] = experiment;
+  json["argument"] = argument;
+  json["run"] = run;
+  json["episodes"] = result.episodes;
+  json["evaluations"] = result.evaluations;
+  json["untrained_evaluation_reward"] = result.untrained_evaluation;
+  json["seconds"] = result.seconds;
+  json["evaluation_episode_seconds"] = result.evaluation_episode_seconds;
+  nlohmann::ordered_json choices = nlohmann::ordered_json::array();
+  for (const BestActorChoice& choice : result.choices) {
+    const RewardStatistics test = rewardStatistics(choice.test_rewards);
+    nlohmann::ordered_json entry;
+    entry["evaluation_references"] = choice.references;
+    entry["best_episode"] = choice.best_episode;
+    entry["best_evaluation_reward"] = choice.best_evaluation;
+    entry["test_mean"] = test.mean;
+    entry["test_std"] = test.std;
+    entry["test_rewards"] = choice.test_rewards;
+    choices.push_back(entry);
+  }
+  json["choices"] = choices;
+  writeFileAtomically(path, jsonText(json));
+}
+
+}  // namespace ppo_tracking
