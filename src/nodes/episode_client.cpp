@@ -81,6 +81,7 @@ PlayedEpisode EpisodeClient::play(const EpisodeSpec& spec) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     steps_.resize(reference.steps + 1);
+    inputs_missing_ = 2 * std::size_t{reference.steps};
   }
   reset(plant_reset_, spec, reference);  // the plant publishes step 0 before it answers
 
@@ -115,7 +116,7 @@ PlayedEpisode EpisodeClient::play(const EpisodeSpec& spec) {
 bool EpisodeClient::complete() const {
   // Torques, horizons and transitions come on their own connections and may
   // trail the final ShaftSpeeds: wait for all of them.
-  if (!ended_ || controller_.empty() || !missingInput().empty()) return false;
+  if (!ended_ || controller_.empty() || inputs_missing_ > 0) return false;
   if (!collect_transitions_) return true;
   const std::size_t steps = steps_.size() - 1;
   return transitions_.size() == steps && (steps == 0 || transitions_.rbegin()->first == steps - 1);
@@ -123,7 +124,7 @@ bool EpisodeClient::complete() const {
 
 std::string EpisodeClient::missingInput() const {
   for (std::size_t k = 1; k < steps_.size(); ++k) {
-    if (!steps_[k].speeds) return "no ShaftSpeeds of step " + std::to_string(k);
+    if (!steps_[k].plant) return "no ShaftSpeeds of step " + std::to_string(k);
     if (!steps_[k].reference) return "no ReferenceHorizon of step " + std::to_string(k);
   }
   return "";
@@ -132,9 +133,9 @@ std::string EpisodeClient::missingInput() const {
 std::vector<double> EpisodeClient::rewards() const {
   std::vector<double> rewards;
   for (std::size_t k = 1; k < steps_.size(); ++k) {
-    const ShaftSpeeds& speeds = *steps_[k].speeds;
-    rewards.push_back(trackingReward(speeds.w_in, *steps_[k].reference, speeds.clutch_torque,
-                                     reward_beta_, speeds.input_torque));
+    const PlantOutputs& plant = *steps_[k].plant;
+    rewards.push_back(trackingReward(plant.input_speed, *steps_[k].reference, plant.clutch_torque,
+                                     reward_beta_, plant.input_torque));
   }
   return rewards;
 }
@@ -142,7 +143,9 @@ std::vector<double> EpisodeClient::rewards() const {
 void EpisodeClient::onSpeeds(const ShaftSpeeds::ConstPtr& speeds) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (speeds->episode != episode_ || speeds->step >= steps_.size()) return;
-  steps_[speeds->step].speeds = *speeds;
+  StepInputs& step = steps_[speeds->step];
+  if (speeds->step > 0 && !step.plant) --inputs_missing_;
+  step.plant = PlantOutputs{speeds->w_in, speeds->clutch_torque, speeds->input_torque};
   if (speeds->episode_end) ended_ = true;
   notifyIfEnded();
 }
@@ -151,7 +154,9 @@ void EpisodeClient::onHorizon(const ReferenceHorizon::ConstPtr& horizon) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (horizon->episode != episode_ || horizon->step >= steps_.size() || horizon->values.empty())
     return;
-  steps_[horizon->step].reference = horizon->values.front();
+  StepInputs& step = steps_[horizon->step];
+  if (horizon->step > 0 && !step.reference) --inputs_missing_;
+  step.reference = horizon->values.front();
   notifyIfEnded();
 }
 

@@ -78,7 +78,7 @@ class EpisodeClient {
   void onHorizon(const ReferenceHorizon::ConstPtr& horizon);
   void onTorque(const ClutchTorque::ConstPtr& torque);
   void onTransition(const Transition::ConstPtr& transition);
-  bool complete() const;             // ended, a torque seen, and every transition in
+  bool complete() const;             // ended, a torque seen, and every input and transition in
   std::string missingInput() const;  // the first step without speeds or horizon; empty: none
   std::vector<double> rewards() const;
   // Wakes play() once the final state is in: before it the episode cannot
@@ -102,11 +102,17 @@ class EpisodeClient {
   std::condition_variable episode_ended_;
   std::uint32_t episode_ = 0;
   // Index k of step k = 0 .. K; what r_k-1 needs of its two messages.
+  struct PlantOutputs {
+    double input_speed;    // w_in,k
+    double clutch_torque;  // T_cl,k-1
+    double input_torque;   // T_in,k-1
+  };
   struct StepInputs {
-    std::optional<ShaftSpeeds> speeds;
+    std::optional<PlantOutputs> plant;
     std::optional<double> reference;  // r_k, the horizon's first value
   };
   std::vector<StepInputs> steps_;
+  std::size_t inputs_missing_ = 0;  // of steps 1 .. K, two per step
   std::string controller_;
   std::map<std::uint32_t, Transition> transitions_;  // by step
   bool ended_ = false;
