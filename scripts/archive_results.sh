@@ -4,7 +4,8 @@
 # restore_results.sh): per run test.json, curve.csv and config.yaml; the best
 # actors of the first STUDY_RUNS (5) runs of every row, which the
 # generalisation and robustness studies pool (about 1 MB each, so not all 15);
-# the PI gains (every form), PI/oracle tables, traces and the studies.
+# the PI gains (every form), PI/oracle tables, traces and the studies (the
+# best-actor study's best_actor_study.json per run).
 set -eo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 results=${RESULTS:-$root/results}
@@ -31,5 +32,10 @@ for e in smooth discontinuities offsets smooth_robust discontinuities_robust; do
 done
 for study in generalisation robustness; do
   [ -d "$results/$study" ] && mkdir -p "$archive/runs/$study" && cp "$results/$study"/*.json "$archive/runs/$study/"
+done
+for study in "$results"/best_actor/*/*/run_*/best_actor_study.json; do
+  [ -f "$study" ] || continue
+  target="$archive/runs/${study#"$results"/}"
+  mkdir -p "$(dirname "$target")" && cp "$study" "$target"
 done
 echo "archived $(find "$archive/runs" -name test.json | wc -l) finished runs into $archive"

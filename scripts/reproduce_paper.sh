@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Reproduces the paper's evaluation end to end (see docs/reproduction.md):
 # PI fits, the 11 PPO rows x RUNS runs and the 5 rows beyond the paper (SPPO,
-# robust training), PI, PI+1 and oracle rows, tracking traces,
-# the generalisation matrix, the robustness study, then tables and figures
-# in docs/results/. Resumable: finished runs are skipped.
+# robust training), PI, PI+1 and oracle rows, tracking traces, the
+# generalisation matrix, the robustness and best-actor studies, then tables
+# and figures in docs/results/. Resumable: finished runs are skipped.
 #   RUNS (15), JOBS (nproc), SHARD (1/1), EPISODES (from config/ppo.yaml),
 #   STUDY_RUNS (5: runs per row pooled by the generalisation and robustness studies)
 set -eo pipefail
@@ -42,6 +42,20 @@ for plan in paper beyond; do  # beyond: SPPO and robust training (PROTOCOL.md)
   "$bin/train" --plan "$plan" --runs "$runs" --jobs "$jobs" --shard "$shard" \
     --results "$results" "${episodes[@]}"
 done
+# The best-actor study (docs/results/README.md) on the rows with outlier
+# runs: each run trained once more, its best actor chosen by 1, 5 and 10
+# evaluation references; JOBS processes, each its share of this shard.
+study() {  # experiment arguments
+  local i=${shard%/*} n=${shard#*/} pids=() j
+  for j in $(seq 1 "$jobs"); do
+    "$bin/best_actor_study" --experiment "$1" --arguments "$2" --runs "$runs" \
+      --shard "$((i + n * (j - 1)))/$((n * jobs))" --results "$results/best_actor" "${episodes[@]}" &
+    pids+=($!)
+  done
+  for j in "${pids[@]}"; do wait "$j"; done
+}
+study offsets GPPO1
+study discontinuities GPPO3,RPPO3
 [ "$shard" = "1/1" ] || { echo "shard $shard done; merge results/ and run once more without SHARD"; exit 0; }
 
 RESULTS="$results" STUDY_RUNS="${STUDY_RUNS:-5}" BIN="$bin" "$root/scripts/evaluate_results.sh"

@@ -3,8 +3,9 @@
 
 Reads results/<experiment>/<ARGUMENT>/run_*/{test.json,curve.csv} and
 results/<experiment>/evaluation.json (PI and oracle rows, from `evaluate`),
-results/<experiment>/trace.csv (from `trace`) and the study tables in
-results/{generalisation,robustness}/, and writes tables.md and tables.json
+results/<experiment>/trace.csv (from `trace`), the study tables in
+results/{generalisation,robustness}/ and the best-actor study in
+results/best_actor/, and writes tables.md and tables.json
 (every experiment, the claims and the studies) plus PNG figures into the
 output folder. A bad result file stops it with an error naming file and field.
 """
@@ -22,6 +23,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+from best_actor_study import best_actor_section  # noqa: E402
 from paper_claims import claims_section  # noqa: E402
 from result_files import ResultFileError, read_json, read_rows  # noqa: E402
 from result_statistics import mean_std, sample_std  # noqa: E402
@@ -335,6 +337,9 @@ def main():
         figure = study.heatmap(args.output)
         print(f"wrote {figure}")
         sections.append(study.markdown(figure))
+    best_actor = best_actor_section(args.results)
+    if best_actor:
+        sections.append(best_actor)
     write_atomically(os.path.join(args.output, "tables.md"), "\n".join(sections))
     write_atomically(os.path.join(args.output, "tables.json"), json.dumps(summary, indent=1) + "\n")
     print("\n".join(sections))
