@@ -127,7 +127,8 @@ class BenchDriver {
         experiment_(nodes::loadExperimentParameter(parameters_)),
         argument_(parameters_.text("argument")),
         episodes_(parameters_.integer("episodes", 1, 1000000, default_episodes)),
-        client_(handle, ros::WallDuration(30.0), experiment_.config().reward_beta),
+        client_(handle, ros::WallDuration(30.0), experiment_.config().reward_beta,
+                {/*controller_name=*/false, /*transitions=*/false}),
         clock_(handle) {
     client_.waitForServices(ros::WallDuration(60.0));
     const std::string weights = "/tmp/ros_bench_" + std::to_string(::getpid()) + ".weights";

@@ -41,7 +41,7 @@
   <include file="$(find ppo_tracking)/launch/policy.launch">
     <arg name="manager" value="$(arg manager)"/>
     <arg name="argument" value="RPPO$(arg horizon)"/>
-    <arg name="torque_subscribers" value="$(eval 1 if arg('nodelets') else 2)"/>
+    <arg name="torque_subscribers" value="1"/>  <!-- the plant: the bench does not subscribe -->
   </include>
   <node name="ros_$(arg bench)" pkg="$(eval 'nodelet' if arg('nodelets') else 'ppo_tracking')"
         type="$(eval 'nodelet' if arg('nodelets') else 'ros_' + arg('bench'))"

@@ -53,12 +53,13 @@
        value="$(eval (1 if arg('pi_error_reference') == 'next' else 0) if arg('controller') == 'pi' else 0 if arg('controller') == 'cppo' else arg('horizon'))"/>
   <!-- Connections each lock-step publisher waits for: the reference node,
        the controller and the driver on shaft_speeds, the plant and the
-       driver on clutch_torque, and the recorder on both. The nodelets of one
+       evaluator on clutch_torque (the trainer does not subscribe: it needs
+       no controller name), and the recorder on both. The nodelets of one
        manager share one in-process connection per topic. -->
   <arg name="speed_subscribers"
        value="$(eval (1 if arg('nodelets') else 3) + (1 if arg('record') else 0))"/>
   <arg name="torque_subscribers"
-       value="$(eval (1 if arg('nodelets') else 2) + (1 if arg('record') else 0))"/>
+       value="$(eval (1 if arg('nodelets') or arg('mode') == 'train' else 2) + (1 if arg('record') else 0))"/>
   <!-- The controller and the driver (the rewards' reference values) on
        reference_horizon. -->
   <arg name="horizon_subscribers"

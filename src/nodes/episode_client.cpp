@@ -18,20 +18,21 @@ double episodicReward(const PlayedEpisode& episode) {
 }
 
 EpisodeClient::EpisodeClient(const ros::NodeHandle& handle, ros::WallDuration episode_timeout,
-                             double reward_beta, bool collect_transitions)
+                             double reward_beta, EpisodeCollection collection)
     : handle_(handle),
       episode_timeout_(episode_timeout),
       reward_beta_(reward_beta),
-      collect_transitions_(collect_transitions),
+      collection_(collection),
       spinner_(1, &queue_) {
   handle_.setCallbackQueue(&queue_);
   speeds_ = handle_.subscribe("shaft_speeds", 1000, &EpisodeClient::onSpeeds, this,
                               ros::TransportHints().tcpNoDelay());
   horizon_ = handle_.subscribe("reference_horizon", 1000, &EpisodeClient::onHorizon, this,
                                ros::TransportHints().tcpNoDelay());
-  torque_ = handle_.subscribe("clutch_torque", 1000, &EpisodeClient::onTorque, this,
-                              ros::TransportHints().tcpNoDelay());
-  if (collect_transitions_)
+  if (collection_.controller_name)
+    torque_ = handle_.subscribe("clutch_torque", 1000, &EpisodeClient::onTorque, this,
+                                ros::TransportHints().tcpNoDelay());
+  if (collection_.transitions)
     transition_ = handle_.subscribe("transitions", 1000, &EpisodeClient::onTransition, this,
                                     ros::TransportHints().tcpNoDelay());
   spinner_.start();
@@ -101,12 +102,12 @@ PlayedEpisode EpisodeClient::play(const EpisodeSpec& spec) {
                        ": the node was shut down before it ended");
   if (!completed) {
     const std::string missing = missingInput();
-    throw EpisodeError("episode " + std::to_string(spec.episode) + " did not end within " +
-                       std::to_string(episode_timeout_.toSec()) + " s (" +
-                       (ended_ ? "" : "no final ShaftSpeeds, ") +
-                       (missing.empty() ? "" : missing + ", ") +
-                       std::to_string(transitions_.size()) + " transitions received" +
-                       (controller_.empty() ? ", no ClutchTorque)" : ")"));
+    throw EpisodeError(
+        "episode " + std::to_string(spec.episode) + " did not end within " +
+        std::to_string(episode_timeout_.toSec()) + " s (" +
+        (ended_ ? "" : "no final ShaftSpeeds, ") + (missing.empty() ? "" : missing + ", ") +
+        std::to_string(transitions_.size()) + " transitions received" +
+        (collection_.controller_name && controller_.empty() ? ", no ClutchTorque)" : ")"));
   }
   PlayedEpisode played{rewards(), controller_, {}};
   for (auto& [step, transition] : transitions_) played.transitions.push_back(std::move(transition));
@@ -116,8 +117,9 @@ PlayedEpisode EpisodeClient::play(const EpisodeSpec& spec) {
 bool EpisodeClient::complete() const {
   // Torques, horizons and transitions come on their own connections and may
   // trail the final ShaftSpeeds: wait for all of them.
-  if (!ended_ || controller_.empty() || inputs_missing_ > 0) return false;
-  if (!collect_transitions_) return true;
+  if (!ended_ || inputs_missing_ > 0) return false;
+  if (collection_.controller_name && controller_.empty()) return false;
+  if (!collection_.transitions) return true;
   const std::size_t steps = steps_.size() - 1;
   return transitions_.size() == steps && (steps == 0 || transitions_.rbegin()->first == steps - 1);
 }

@@ -71,7 +71,7 @@ TrainerNode::TrainerNode(ros::NodeHandle& handle, const ParameterReader& paramet
       experiment_(nominalExperiment(parameters)),
       start_timeout_(parameters.seconds("start_timeout", 60.0)),
       client_(handle, ros::WallDuration(parameters.seconds("episode_timeout", 10.0)),
-              experiment_.config().reward_beta, /*collect_transitions=*/true),
+              experiment_.config().reward_beta, {/*controller_name=*/false, /*transitions=*/true}),
       handle_(handle) {}
 
 int TrainerNode::run() {

@@ -37,8 +37,15 @@ struct EpisodeSpec {
 
 struct PlayedEpisode {
   std::vector<double> rewards;          // r_0 .. r_K-1 (trackingReward of each step)
-  std::string controller;               // the name on the episode's ClutchTorque messages
-  std::vector<Transition> transitions;  // steps 0 .. K-1, when the client collects them
+  std::string controller;               // the name on its ClutchTorque messages, when collected
+  std::vector<Transition> transitions;  // steps 0 .. K-1, when collected
+};
+
+// What an EpisodeClient collects beyond the rewards' inputs; each is one
+// more message per step to its thread.
+struct EpisodeCollection {
+  bool controller_name = true;  // from the ClutchTorque messages (the evaluator's row label)
+  bool transitions = false;     // from the PPO policy node's `transitions`
 };
 
 // The sum of the rewards in step order, as the headless runner sums them.
@@ -50,14 +57,14 @@ double episodicReward(const PlayedEpisode& episode);
 // every step until the episode ends. r_k-1 is computed where the two of step
 // k meet, with the same trackingReward the headless TrackingEnvironment
 // uses: a plant needs no reference, and a replaced reference node's values
-// are the ones rewarded. With `collect_transitions` also the Transition of
-// every step (the PPO policy node publishes them on `transitions`). Runs its
-// own callback thread, so play() may block the caller's.
+// are the ones rewarded. Collects the controller's name and the Transition
+// of every step as `collection` asks. Runs its own callback thread, so
+// play() may block the caller's.
 class EpisodeClient {
  public:
   // `reward_beta`: the experiment's beta of trackingReward.
   EpisodeClient(const ros::NodeHandle& handle, ros::WallDuration episode_timeout,
-                double reward_beta, bool collect_transitions = false);
+                double reward_beta, EpisodeCollection collection = {});
 
   // Connects to the reset services, before the first play(); throws
   // std::runtime_error when one is not there within the timeout.
@@ -78,7 +85,7 @@ class EpisodeClient {
   void onHorizon(const ReferenceHorizon::ConstPtr& horizon);
   void onTorque(const ClutchTorque::ConstPtr& torque);
   void onTransition(const Transition::ConstPtr& transition);
-  bool complete() const;             // ended, a torque seen, and every input and transition in
+  bool complete() const;             // ended, every input in, and what is collected
   std::string missingInput() const;  // the first step without speeds or horizon; empty: none
   std::vector<double> rewards() const;
   // Wakes play() once the final state is in: before it the episode cannot
@@ -90,7 +97,7 @@ class EpisodeClient {
   ros::NodeHandle handle_;
   ros::WallDuration episode_timeout_;
   double reward_beta_;
-  bool collect_transitions_;
+  EpisodeCollection collection_;
   ros::ServiceClient reference_reset_;
   ros::ServiceClient plant_reset_;
   ros::Subscriber speeds_;
