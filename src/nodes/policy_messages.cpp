@@ -16,14 +16,30 @@ Random::State streamState(const StreamWords& words) {
   return state;
 }
 
-PolicyUpdate makePolicyUpdate(const PolicyWeights& weights, bool exploring,
-                              const Random::State& stream, std::uint32_t version) {
-  const std::string bytes = encodeWeights(weights);
+namespace {
+
+PolicyUpdate policyUpdate(bool exploring, const Random::State& stream, std::uint32_t version) {
   PolicyUpdate update;
-  update.weights.assign(bytes.begin(), bytes.end());
   update.exploring = exploring;
   update.exploration_state = streamWords(stream);
   update.version = version;
+  return update;
+}
+
+}  // namespace
+
+PolicyUpdate makePolicyUpdate(const PolicyWeights& weights, bool exploring,
+                              const Random::State& stream, std::uint32_t version) {
+  const std::string bytes = encodeWeights(weights);
+  PolicyUpdate update = policyUpdate(exploring, stream, version);
+  update.weights.assign(bytes.begin(), bytes.end());
+  return update;
+}
+
+PolicyUpdate makeInProcessPolicyUpdate(std::uint64_t ticket, bool exploring,
+                                       const Random::State& stream, std::uint32_t version) {
+  PolicyUpdate update = policyUpdate(exploring, stream, version);
+  update.in_process_ticket = ticket;
   return update;
 }
 

@@ -2,6 +2,7 @@
 
 #include <ros/console.h>
 
+#include <memory>
 #include <stdexcept>
 
 #include "ppo_tracking/nodes/policy_messages.hpp"
@@ -43,6 +44,7 @@ PpoPolicyNode::PpoPolicyNode(ros::NodeHandle& handle, ros::NodeHandle& private_h
                    loop_.peerTimeout()),
       load_policy_(
           private_handle.advertiseService("load_policy", &PpoPolicyNode::loadPolicy, this)),
+      in_process_(private_handle.resolveName("set_policy")),
       set_policy_(private_handle.advertiseService("set_policy", &PpoPolicyNode::setPolicy, this)),
       mode_(PpoPolicyConfig::__getDefault__()),
       reconfigure_(reconfigure_mutex_, private_handle) {
@@ -143,8 +145,18 @@ bool PpoPolicyNode::setPolicy(SetPolicy::Request& request, SetPolicy::Response& 
   response.ok = queue(
       "SetPolicy (" + version + ")",
       [&](const WeightsExpectation& expected) {
-        return decodeWeights(std::string(update.weights.begin(), update.weights.end()),
-                             "policy update (" + version + ")", expected);
+        const std::string source = "policy update (" + version + ")";
+        if (update.in_process_ticket == 0)
+          return decodeWeights(std::string(update.weights.begin(), update.weights.end()), source,
+                               expected);
+        const std::shared_ptr<const PolicyWeights> weights =
+            in_process_.take(update.in_process_ticket);
+        if (!weights)
+          throw WeightsFileError(WeightsFileError::Reason::Malformed,
+                                 source + ": no weights left in this process under ticket " +
+                                     std::to_string(update.in_process_ticket));
+        checkWeights(*weights, source, expected);
+        return *weights;
       },
       update.exploring, streamState(update.exploration_state), update.version, false,
       response.message);

@@ -4,11 +4,13 @@
 
 #include <cmath>
 #include <filesystem>
+#include <memory>
 #include <stdexcept>
 
 #include "ppo_tracking/SetPolicy.h"
 #include "ppo_tracking/control/evaluation.hpp"
 #include "ppo_tracking/nodes/experiment_library.hpp"
+#include "ppo_tracking/nodes/in_process_weights.hpp"
 #include "ppo_tracking/nodes/node_main.hpp"
 #include "ppo_tracking/nodes/peer_connections.hpp"
 #include "ppo_tracking/nodes/policy_messages.hpp"
@@ -78,6 +80,7 @@ int TrainerNode::run() {
   try {
     client_.waitForServices(start_timeout_);
     set_policy_ = connectService<SetPolicy>(handle_, "ppo_policy/set_policy", start_timeout_);
+    set_policy_service_ = handle_.resolveName("ppo_policy/set_policy");
     const RunFiles files(
         runDirectory(options_.results_dir, experiment_.name(), job_.argument, job_.run));
     if (files.finished()) {
@@ -104,9 +107,18 @@ int TrainerNode::run() {
   }
 }
 
-void TrainerNode::setPolicy(const PolicyUpdate& update) {
+void TrainerNode::setPolicy(PolicyWeights weights, bool exploring, const Random::State& stream,
+                            std::uint32_t version) {
+  auto shared = std::make_shared<const PolicyWeights>(std::move(weights));
+  const std::uint64_t ticket = InProcessWeights::leave(set_policy_service_, shared);
+  if (!handover_logged_) {
+    ROS_INFO("weights to %s %s", set_policy_service_.c_str(),
+             ticket != 0 ? "in this process (no bytes)" : "as bytes (another process)");
+    handover_logged_ = true;
+  }
   SetPolicy call;
-  call.request.update = update;
+  call.request.update = ticket != 0 ? makeInProcessPolicyUpdate(ticket, exploring, stream, version)
+                                    : makePolicyUpdate(*shared, exploring, stream, version);
   if (!set_policy_.call(call))
     throw EpisodeError("call of " + set_policy_.getService() + " failed");
   if (!call.response.ok)
@@ -119,7 +131,7 @@ PlayedEpisode TrainerNode::play(const std::string& reference_set, std::uint32_t 
 
 void TrainerNode::trainEpisode(TrainingRun& run) {
   const auto version = static_cast<std::uint32_t>(run.epochs());
-  setPolicy(makePolicyUpdate(run.currentWeights(), true, run.explorationState(), version));
+  setPolicy(run.currentWeights(), true, run.explorationState(), version);
   const PlayedEpisode played = play("training", static_cast<std::uint32_t>(run.episodesDone()));
   if (played.transitions.empty())
     throw EpisodeError("episode " + std::to_string(episode_) + " has no transitions");
@@ -146,15 +158,15 @@ void TrainerNode::trainEpisode(TrainingRun& run) {
   run.setExplorationState(streamState(played.transitions.back().exploration_state));
   run.endEpisode(episodicReward(played));
   if (!run.evaluationDue()) return;
-  setPolicy(makePolicyUpdate(run.currentWeights(), false, run.explorationState(),
-                             static_cast<std::uint32_t>(run.epochs())));
+  setPolicy(run.currentWeights(), false, run.explorationState(),
+            static_cast<std::uint32_t>(run.epochs()));
   run.recordEvaluation(episodicReward(play("evaluation", static_cast<std::uint32_t>(run.run()))));
 }
 
 std::vector<double> TrainerNode::testRewards(const TrainingRun& run) {
   const int best_epochs = run.bestEpisode() * options_.config.training.epochs_per_episode;
-  setPolicy(makePolicyUpdate(run.bestWeights(), false, run.explorationState(),
-                             static_cast<std::uint32_t>(best_epochs)));
+  setPolicy(run.bestWeights(), false, run.explorationState(),
+            static_cast<std::uint32_t>(best_epochs));
   std::vector<double> rewards;
   for (int i = 0; i < experiment_.config().test_references; ++i)
     rewards.push_back(episodicReward(play("test", static_cast<std::uint32_t>(i))));

@@ -199,7 +199,16 @@ TEST_F(PolicyRejection, RefusesWeightsOfAnotherLayoutAndKeepsItsOwn) {
   garbage.weights = {1, 2, 3};
   EXPECT_FALSE(setPolicy(garbage).ok);
   EXPECT_FALSE(test::loadPolicy(directory_->path("missing.weights")).ok);
-  EXPECT_EQ(count("invalid weights"), invalid + 2);
+  // A ticket of weights left in-process means nothing to a policy node of
+  // another process.
+  PolicyUpdate ticket;
+  ticket.in_process_ticket = 7;
+  const SetPolicy::Response unknown = setPolicy(ticket);
+  EXPECT_FALSE(unknown.ok);
+  EXPECT_NE(unknown.message.find("no weights left in this process under ticket 7"),
+            std::string::npos)
+      << unknown.message;
+  EXPECT_EQ(count("invalid weights"), invalid + 3);
 
   PolicyController headless = headlessPolicy();
   send(0);

@@ -14,6 +14,7 @@
 #include "ppo_tracking/SetPolicy.h"
 #include "ppo_tracking/control/argument.hpp"
 #include "ppo_tracking/nodes/controller_loop.hpp"
+#include "ppo_tracking/nodes/in_process_weights.hpp"
 #include "ppo_tracking/nodes/transition_recorder.hpp"
 #include "ppo_tracking/ppo/weights_file.hpp"
 #include "ppo_tracking/random.hpp"
@@ -71,6 +72,7 @@ class PpoPolicyNode {
   std::optional<Policy> next_;  // applies from the next episode on
   std::optional<Policy> current_;
   ros::ServiceServer load_policy_;
+  InProcessWeights::Receiver in_process_;  // the weights a trainer of this process leaves
   ros::ServiceServer set_policy_;
   PpoPolicyConfig mode_;       // explore, seed
   bool mode_changed_ = false;  // applies to the current file policy from the next episode

@@ -39,7 +39,10 @@ class TrainerNode {
 
   void trainEpisode(TrainingRun& run);
   std::vector<double> testRewards(const TrainingRun& run);
-  void setPolicy(const PolicyUpdate& update);
+  // Through ppo_policy/set_policy: the weights left in this process when
+  // the policy node lives here (InProcessWeights), else as bytes.
+  void setPolicy(PolicyWeights weights, bool exploring, const Random::State& stream,
+                 std::uint32_t version);
   PlayedEpisode play(const std::string& reference_set, std::uint32_t reference_index);
   void report(int episode, const TrainingRun& run) const;
 
@@ -49,8 +52,10 @@ class TrainerNode {
   ros::WallDuration start_timeout_;
   EpisodeClient client_;
   ros::NodeHandle handle_;
-  ros::ServiceClient set_policy_;  // connected by run()
-  std::uint32_t episode_ = 0;      // the graph's episode index of the last episode played
+  ros::ServiceClient set_policy_;   // connected by run()
+  std::string set_policy_service_;  // its resolved name
+  bool handover_logged_ = false;
+  std::uint32_t episode_ = 0;  // the graph's episode index of the last episode played
   Eigen::VectorXf argument_;
   Eigen::VectorXf next_argument_;
 };

@@ -78,4 +78,11 @@ std::string encodeWeights(const PolicyWeights& weights);
 PolicyWeights decodeWeights(const std::string& content, const std::string& source,
                             const std::optional<WeightsExpectation>& expected = std::nullopt);
 
+// The checks decodeWeights makes of what it read, for weights handed over
+// without bytes (in one process): every value finite, actor and critic of
+// one argument dimension, and `expected`. Throws WeightsFileError naming
+// `source`.
+void checkWeights(const PolicyWeights& weights, const std::string& source,
+                  const std::optional<WeightsExpectation>& expected = std::nullopt);
+
 }  // namespace ppo_tracking

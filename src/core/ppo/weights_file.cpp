@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <utility>
 
 #include "ppo_tracking/io/atomic_file.hpp"
 #include "ppo_tracking/io/binary_archive.hpp"
@@ -23,6 +24,15 @@ void putNetwork(BinaryWriter& out, const Mlp<float>& network) {
     out.put<std::int32_t>(static_cast<std::int32_t>(shape.activations[l]));
   }
   out.putArray(network.parameters().data(), network.parameters().size());
+}
+
+// "actor parameter 7 is nan" for the first non-finite parameter, else "".
+std::string nonFiniteParameter(const Mlp<float>& network, const std::string& which) {
+  const Eigen::VectorXf& values = network.parameters();
+  for (Eigen::Index i = 0; i < values.size(); ++i)
+    if (!std::isfinite(values[i]))
+      return which + " parameter " + std::to_string(i) + " is " + std::to_string(values[i]);
+  return "";
 }
 
 Mlp<float> getNetwork(BinaryReader& in, const std::string& which) {
@@ -52,10 +62,7 @@ Mlp<float> getNetwork(BinaryReader& in, const std::string& which) {
   Mlp<float> network(shape);
   in.getArray(network.parameters().data(), network.parameters().size(),
               which + " of shape " + shape.describe());
-  const Eigen::VectorXf& values = network.parameters();
-  for (Eigen::Index i = 0; i < values.size(); ++i)
-    if (!std::isfinite(values[i]))
-      in.fail(which + " parameter " + std::to_string(i) + " is " + std::to_string(values[i]));
+  if (const std::string what = nonFiniteParameter(network, which); !what.empty()) in.fail(what);
   return network;
 }
 
@@ -163,6 +170,23 @@ PolicyWeights decodeWeights(const std::string& content, const std::string& sourc
   } catch (const BinaryFormatError& error) {
     throw WeightsFileError(reasonOf(error.reason()), error.what());
   }
+}
+
+void checkWeights(const PolicyWeights& weights, const std::string& source,
+                  const std::optional<WeightsExpectation>& expected) {
+  const auto fail = [&](const std::string& what) {
+    throw WeightsFileError(Reason::Malformed, source + ": " + what);
+  };
+  for (double value : {weights.centring.input_speed, weights.centring.output_speed,
+                       weights.centring.transmission_ratio})
+    if (!std::isfinite(value)) fail("centring " + std::to_string(value) + " is not finite");
+  if (!std::isfinite(weights.log_std)) fail("log_std is " + std::to_string(weights.log_std));
+  for (const auto& [network, which] :
+       {std::pair{&weights.actor, "actor"}, std::pair{&weights.critic, "critic"}})
+    if (const std::string what = nonFiniteParameter(*network, which); !what.empty()) fail(what);
+  if (weights.actor.shape().inputs() != weights.critic.shape().inputs())
+    fail("actor and critic read arguments of different dimensions");
+  if (expected) checkExpectation(source, weights, *expected);
 }
 
 void writeWeightsFile(const std::string& path, const PolicyWeights& weights) {

@@ -182,6 +182,31 @@ TEST(HostileWeights, NonFiniteValuesAreRefusedNamingTheField) {
   EXPECT_NE(messageOfDecoding(encodeWeights(weights)).find("centring"), std::string::npos);
 }
 
+std::string messageOfChecking(const PolicyWeights& weights,
+                              const std::optional<WeightsExpectation>& expected = std::nullopt) {
+  try {
+    checkWeights(weights, "handed-over weights", expected);
+  } catch (const WeightsFileError& error) {
+    return error.what();
+  }
+  return "";
+}
+
+TEST(CheckedWeights, WeightsWithoutBytesGetTheChecksOfDecoding) {
+  EXPECT_EQ(messageOfChecking(sampleWeights()), "");
+  PolicyWeights weights = sampleWeights();
+  weights.actor.parameters()[3] = std::numeric_limits<float>::quiet_NaN();
+  EXPECT_EQ(messageOfChecking(weights), "handed-over weights: actor parameter 3 is nan");
+  weights = sampleWeights();
+  weights.log_std = std::numeric_limits<float>::infinity();
+  EXPECT_EQ(messageOfChecking(weights), "handed-over weights: log_std is inf");
+  weights = sampleWeights();
+  weights.centring.transmission_ratio = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_NE(messageOfChecking(weights).find("centring nan is not finite"), std::string::npos);
+  const WeightsExpectation gppo1{ArgumentKind::Global, 1, 4, std::nullopt, std::nullopt};
+  EXPECT_NE(messageOfChecking(sampleWeights(), gppo1).find("expected GPPO1"), std::string::npos);
+}
+
 TEST(ArgumentNameTest, NamesFollowThePaper) {
   EXPECT_EQ(argumentName(ArgumentKind::Current, 0), "CPPO");
   EXPECT_EQ(argumentName(ArgumentKind::Global, 3), "GPPO3");
