@@ -74,14 +74,21 @@ def main():
     parser.add_argument("--argument", default="RPPO1", help="CPPO, GPPO<N>, RPPO<N>")
     parser.add_argument("--experiment", default="smooth")
     parser.add_argument("--repeat", type=int, default=1, help="runs of each; min and median")
+    parser.add_argument("--modes", default="nodelets,processes",
+                        help="graph modes to run: nodelets (one process), processes (one each)")
     options = parser.parse_args()
+    modes = options.modes.split(",")
+    if not modes or any(m not in ("nodelets", "processes") for m in modes):
+        parser.error("--modes: a comma-separated list of nodelets, processes")
     kind, horizon = options.argument[:4].lower(), options.argument[4:] or "0"
 
     headless, nodelets, processes = [], [], []
     for _ in range(options.repeat):  # interleaved, so load drifts hit all three alike
         headless.append(headless_run(options))
-        nodelets.append(graph_run(options, kind, horizon, True))
-        processes.append(graph_run(options, kind, horizon, False))
+        if "nodelets" in modes:
+            nodelets.append(graph_run(options, kind, horizon, True))
+        if "processes" in modes:
+            processes.append(graph_run(options, kind, horizon, False))
 
     print("%s on %s, %d episodes, then the test on the test references; min (median) of %d:"
           % (options.argument, options.experiment, options.episodes, options.repeat))
@@ -90,6 +97,8 @@ def main():
     best_headless = min(r["run"] for r in headless)
     median_headless = statistics.median(r["run"] for r in headless)
     for name, runs in (("nodelets (one process)", nodelets), ("a process per node", processes)):
+        if not runs:
+            continue
         print("  graph, %s:" % name)
         print("    run %s, roslaunch %s with master and node start"
               % (spread(runs, "run"), spread(runs, "process")))
