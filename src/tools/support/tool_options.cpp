@@ -135,7 +135,7 @@ void declareOptions(CLI::App& app, BestActorStudyOptions& o) {
       "Trains runs of the paper's protocol and chooses each run's best actor by 1, 5, 10, ... "
       "evaluation references at once; writes best_actor_study.json per run. Finished runs are "
       "skipped; an interrupted run starts again.");
-  o.runs.results = "results_best_actor";
+  o.runs.results = "results/best_actor";
   declareRunSelection(app, o.runs);
   app.add_option("--counts", o.counts,
                  "comma-separated numbers K of evaluation references, each >= 1")
