@@ -43,10 +43,10 @@
     <arg name="argument" value="RPPO$(arg horizon)"/>
     <arg name="torque_subscribers" value="1"/>  <!-- the plant: the bench does not subscribe -->
   </include>
-  <node name="ros_$(arg bench)" pkg="$(eval 'nodelet' if arg('nodelets') else 'ppo_tracking')"
-        type="$(eval 'nodelet' if arg('nodelets') else 'ros_' + arg('bench'))"
-        args="$(eval 'load ppo_tracking/ros_' + arg('bench') + ' ' + arg('manager') + ' --no-bond' if arg('nodelets') else '')"
-        output="screen" required="true">
+  <node name="ros_$(arg bench)" pkg="ppo_tracking"
+        type="$(eval 'load_nodelet.py' if arg('nodelets') else 'ros_' + arg('bench'))"
+        args="$(eval 'ppo_tracking/ros_' + arg('bench') + ' ' + arg('manager') if arg('nodelets') else '')"
+        output="screen" required="$(eval not arg('nodelets'))">
     <param name="experiment" value="$(arg experiment)"/>
     <param name="argument" value="RPPO$(arg horizon)"/>
     <param name="episodes" value="$(arg episodes)"/>

@@ -1,9 +1,9 @@
 <!-- The PI controller node with the gains fit_pi_gains wrote. -->
 <launch>
   <arg name="manager" default="" doc="nodelet manager to load the node into (launch/manager.launch); empty: its own process"/>
-  <arg name="package" value="$(eval 'nodelet' if arg('manager') else 'ppo_tracking')"/>
-  <arg name="type" value="$(eval 'nodelet' if arg('manager') else 'pi_controller')"/>
-  <arg name="load" value="$(eval 'load ppo_tracking/pi_controller ' + arg('manager') + ' --no-bond' if arg('manager') else '')"/>
+  <arg name="package" value="ppo_tracking"/>
+  <arg name="type" value="$(eval 'load_nodelet.py' if arg('manager') else 'pi_controller')"/>
+  <arg name="load" value="$(eval 'ppo_tracking/pi_controller ' + arg('manager') if arg('manager') else '')"/>
   <arg name="experiment" doc="smooth | discontinuities | offsets (config/experiments/)"/>
   <arg name="gains_file" doc="gains YAML of fit_pi_gains"/>
   <arg name="fit_if_missing" default="false"
@@ -13,7 +13,7 @@
   <arg name="torque_subscribers" default="1" doc="clutch_torque subscribers the first torque waits for"/>
 
   <node name="pi_controller" pkg="$(arg package)" type="$(arg type)" args="$(arg load)" output="screen"
-        required="true">
+        required="$(eval not arg('manager'))">
     <rosparam file="$(find ppo_tracking)/config/ros/controller_node.yaml" command="load"/>
     <param name="experiment" value="$(arg experiment)"/>
     <param name="gains_file" value="$(arg gains_file)"/>

@@ -2,11 +2,11 @@
      nodelets:=true): the node launch files load into it with
      manager:=<name>. Required: when it ends (the trainer or the evaluator
      shuts it down when done) the launch ends. The node launch files load
-     without bonds (nodelet load with its no-bond option): libnodeletlib 1.10 segfaults when it
-     exits with loaders still bonded (its LoaderROS breaks the bonds after
-     the callback manager is gone, and the bond callback unloads into it);
-     without bonds the loaders unload through the service when roslaunch
-     stops them, and the manager being required ends the launch. -->
+     through scripts/load_nodelet.py, which exits once the nodelet is
+     loaded, without a bond (libnodeletlib 1.10 segfaults when it exits with
+     loaders still bonded: its LoaderROS breaks the bonds after the callback
+     manager is gone, and the bond callback unloads into it); the manager
+     unloads its nodelets when it ends. -->
 <launch>
   <arg name="manager" default="ppo_tracking_manager"/>
   <arg name="required" default="true" doc="the launch ends with the manager"/>

@@ -3,16 +3,16 @@
      when it is done. -->
 <launch>
   <arg name="manager" default="" doc="nodelet manager to load the node into (launch/manager.launch); empty: its own process"/>
-  <arg name="package" value="$(eval 'nodelet' if arg('manager') else 'ppo_tracking')"/>
-  <arg name="type" value="$(eval 'nodelet' if arg('manager') else 'evaluator')"/>
-  <arg name="load" value="$(eval 'load ppo_tracking/evaluator ' + arg('manager') + ' --no-bond' if arg('manager') else '')"/>
+  <arg name="package" value="ppo_tracking"/>
+  <arg name="type" value="$(eval 'load_nodelet.py' if arg('manager') else 'evaluator')"/>
+  <arg name="load" value="$(eval 'ppo_tracking/evaluator ' + arg('manager') if arg('manager') else '')"/>
   <arg name="experiment" doc="smooth | discontinuities | offsets (config/experiments/)"/>
   <arg name="reference_set" default="test" doc="training | evaluation | test"/>
   <arg name="first_reference" default="0" doc="index of the first reference of the set"/>
   <arg name="episodes" default="" doc="how many references (episodes) to play; empty: 100"/>
   <arg name="output" default="" doc="results JSON (none when empty)"/>
 
-  <node name="evaluator" pkg="$(arg package)" type="$(arg type)" args="$(arg load)" output="screen" required="true">
+  <node name="evaluator" pkg="$(arg package)" type="$(arg type)" args="$(arg load)" output="screen" required="$(eval not arg('manager'))">
     <rosparam file="$(find ppo_tracking)/config/ros/evaluator_node.yaml" command="load"/>
     <param name="experiment" value="$(arg experiment)"/>
     <param name="reference_set" value="$(arg reference_set)"/>

@@ -4,9 +4,9 @@
      launch ends. -->
 <launch>
   <arg name="manager" default="" doc="nodelet manager to load the node into (launch/manager.launch); empty: its own process"/>
-  <arg name="package" value="$(eval 'nodelet' if arg('manager') else 'ppo_tracking')"/>
-  <arg name="type" value="$(eval 'nodelet' if arg('manager') else 'trainer')"/>
-  <arg name="load" value="$(eval 'load ppo_tracking/trainer ' + arg('manager') + ' --no-bond' if arg('manager') else '')"/>
+  <arg name="package" value="ppo_tracking"/>
+  <arg name="type" value="$(eval 'load_nodelet.py' if arg('manager') else 'trainer')"/>
+  <arg name="load" value="$(eval 'ppo_tracking/trainer ' + arg('manager') if arg('manager') else '')"/>
   <arg name="experiment" doc="smooth | discontinuities | offsets (config/experiments/)"/>
   <arg name="argument" doc="the policy node's layout: CPPO, GPPO1, RPPO3, ..."/>
   <arg name="run" default="0" doc="run r: its random streams and its evaluation reference"/>
@@ -15,7 +15,7 @@
   <arg name="ppo_config" doc="PPO hyper-parameters and protocol (config/ppo.yaml)"/>
   <arg name="required" default="true" doc="the launch ends with the trainer"/>
 
-  <node name="trainer" pkg="$(arg package)" type="$(arg type)" args="$(arg load)" output="screen" required="$(arg required)">
+  <node name="trainer" pkg="$(arg package)" type="$(arg type)" args="$(arg load)" output="screen" required="$(eval arg('required') and not arg('manager'))">
     <!-- The megabyte buffers of each weights update stay mapped between
          episodes instead of being fresh (page-faulting) memory every time. -->
     <env name="MALLOC_MMAP_THRESHOLD_" value="67108864"/>

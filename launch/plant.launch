@@ -1,14 +1,14 @@
 <!-- The drive-train plant node: lock-step (default) or real time. -->
 <launch>
   <arg name="manager" default="" doc="nodelet manager to load the node into (launch/manager.launch); empty: its own process"/>
-  <arg name="package" value="$(eval 'nodelet' if arg('manager') else 'ppo_tracking')"/>
-  <arg name="type" value="$(eval 'nodelet' if arg('manager') else 'plant')"/>
-  <arg name="load" value="$(eval 'load ppo_tracking/plant ' + arg('manager') + ' --no-bond' if arg('manager') else '')"/>
+  <arg name="package" value="ppo_tracking"/>
+  <arg name="type" value="$(eval 'load_nodelet.py' if arg('manager') else 'plant')"/>
+  <arg name="load" value="$(eval 'ppo_tracking/plant ' + arg('manager') if arg('manager') else '')"/>
   <arg name="experiment" doc="smooth | discontinuities | offsets (config/experiments/)"/>
   <arg name="realtime" default="false" doc="advance on a 100 Hz wall timer instead of per torque"/>
   <arg name="expected_subscribers" default="2" doc="shaft_speeds subscribers a reset waits for"/>
 
-  <node name="plant" pkg="$(arg package)" type="$(arg type)" args="$(arg load)" output="screen" required="true">
+  <node name="plant" pkg="$(arg package)" type="$(arg type)" args="$(arg load)" output="screen" required="$(eval not arg('manager'))">
     <rosparam file="$(find ppo_tracking)/config/ros/plant_node.yaml" command="load"/>
     <param name="experiment" value="$(arg experiment)"/>
     <param name="realtime" value="$(arg realtime)"/>

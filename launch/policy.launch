@@ -2,9 +2,9 @@
      _rppo.launch). -->
 <launch>
   <arg name="manager" default="" doc="nodelet manager to load the node into (launch/manager.launch); empty: its own process"/>
-  <arg name="package" value="$(eval 'nodelet' if arg('manager') else 'ppo_tracking')"/>
-  <arg name="type" value="$(eval 'nodelet' if arg('manager') else 'ppo_policy')"/>
-  <arg name="load" value="$(eval 'load ppo_tracking/ppo_policy ' + arg('manager') + ' --no-bond' if arg('manager') else '')"/>
+  <arg name="package" value="ppo_tracking"/>
+  <arg name="type" value="$(eval 'load_nodelet.py' if arg('manager') else 'ppo_policy')"/>
+  <arg name="load" value="$(eval 'ppo_tracking/ppo_policy ' + arg('manager') if arg('manager') else '')"/>
   <arg name="argument" doc="CPPO, or GPPO or RPPO with N appended: GPPO1, RPPO3"/>
   <arg name="policy_weights" default=""
        doc="weights to act with from the first episode; empty: wait for load_policy or the trainer"/>
@@ -12,7 +12,7 @@
   <arg name="transition_subscribers" default="0"
        doc="transitions subscribers (the trainer) each transition waits for"/>
 
-  <node name="ppo_policy" pkg="$(arg package)" type="$(arg type)" args="$(arg load)" output="screen" required="true">
+  <node name="ppo_policy" pkg="$(arg package)" type="$(arg type)" args="$(arg load)" output="screen" required="$(eval not arg('manager'))">
     <!-- The megabyte buffers of each weights update stay mapped between
          episodes instead of being fresh (page-faulting) memory every time. -->
     <env name="MALLOC_MMAP_THRESHOLD_" value="67108864"/>

@@ -1,15 +1,15 @@
 <!-- The reference node: r_k .. r_k+N for every plant step. -->
 <launch>
   <arg name="manager" default="" doc="nodelet manager to load the node into (launch/manager.launch); empty: its own process"/>
-  <arg name="package" value="$(eval 'nodelet' if arg('manager') else 'ppo_tracking')"/>
-  <arg name="type" value="$(eval 'nodelet' if arg('manager') else 'reference')"/>
-  <arg name="load" value="$(eval 'load ppo_tracking/reference ' + arg('manager') + ' --no-bond' if arg('manager') else '')"/>
+  <arg name="package" value="ppo_tracking"/>
+  <arg name="type" value="$(eval 'load_nodelet.py' if arg('manager') else 'reference')"/>
+  <arg name="load" value="$(eval 'ppo_tracking/reference ' + arg('manager') if arg('manager') else '')"/>
   <arg name="experiment" doc="smooth | discontinuities | offsets (config/experiments/)"/>
   <arg name="horizon" doc="N: the controller sees r_k .. r_k+N (0 for PI)"/>
   <arg name="expected_subscribers" default="2"
        doc="reference_horizon subscribers a reset waits for (the controller and the driver)"/>
 
-  <node name="reference" pkg="$(arg package)" type="$(arg type)" args="$(arg load)" output="screen" required="true">
+  <node name="reference" pkg="$(arg package)" type="$(arg type)" args="$(arg load)" output="screen" required="$(eval not arg('manager'))">
     <rosparam file="$(find ppo_tracking)/config/ros/reference_node.yaml" command="load"/>
     <param name="experiment" value="$(arg experiment)"/>
     <param name="horizon" value="$(arg horizon)"/>

@@ -24,10 +24,8 @@ export ROS_MASTER_URI=http://localhost:$port
 output="$work/results/ros_pi.json"
 partial="$output.partial.csv"
 episodes=100
-# A process per node: in one nodelet manager the plant cannot die alone (its
-# `nodelet load` process is only the loader; killing it makes roslaunch stop
-# the manager, while the plant nodelet keeps stepping and can finish the
-# evaluation first).
+# A process per node: in one nodelet manager the plant cannot die alone (the
+# process named plant is only its loader, gone once the nodelet is loaded).
 launch() {  # log file
   roslaunch -p "$port" ppo_tracking experiment.launch controller:=pi experiment:=smooth \
     nodelets:=false episodes:=$episodes output:="$output" gains_file:="$root/test/ros/pi_gains_paper.yaml" \
