@@ -50,7 +50,8 @@ def extra_seconds(study, count):
 def row_table(experiment, argument, studies):
     counts = sorted(by_count(studies[0]))
     most = counts[-1]
-    lines = [f"#### {argument} on {experiment}: {len(studies)} runs", "",
+    runs = f"{len(studies)} run" + ("" if len(studies) == 1 else "s")
+    lines = [f"#### {argument} on {experiment}: {runs}", "",
              "| K | mean of run means | std of run means | median | worst run | "
              "best actor changed vs K = 1 | time of the K evaluations per run |",
              "|---|---:|---:|---:|---|---:|---:|"]
@@ -65,8 +66,8 @@ def row_table(experiment, argument, studies):
         cost = [extra_seconds(s, count) + s["evaluations"] * s["evaluation_episode_seconds"]
                 for s in studies]
         share = 100.0 * sum(cost) / sum(base)
-        spread = sample_std(means)
-        lines.append(f"| {count} | {statistics.fmean(means):.5g} | {spread:.3g} | "
+        spread = f"{sample_std(means):.3g}" if len(means) > 1 else "-"
+        lines.append(f"| {count} | {statistics.fmean(means):.5g} | {spread} | "
                      f"{statistics.median(means):.5g} | run {studies[worst]['run']}: "
                      f"{means[worst]:.5g} | {changed} | {statistics.fmean(cost):.2f} s "
                      f"({share:.2f} %) |")
