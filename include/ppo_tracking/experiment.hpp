@@ -67,6 +67,8 @@ class Experiment {
   std::vector<Reference> evaluationReferences(int run, int count) const;
   std::vector<Reference> trainingReferences() const;
   std::vector<Reference> testReferences() const;
+  // testReferences()[index] alone (a node's reset generates one, not 100)
+  Reference testReference(int index) const;
   TrackingEnvironment makeEnvironment() const;
   // The true plant departs from the nominal one; noise draws from `noise_seed`.
   TrackingEnvironment makeEnvironment(const PlantDisturbance& disturbance,

@@ -189,6 +189,10 @@ std::vector<Reference> Experiment::testReferences() const {
   return generateReferences(*references_, config_.seeds.test, config_.test_references);
 }
 
+Reference Experiment::testReference(int index) const {
+  return references_->generate(config_.seeds.test, index);
+}
+
 TrackingEnvironment Experiment::makeEnvironment() const {
   return TrackingEnvironment(plant_.drive_train, config_.lag, config_.reward_beta);
 }

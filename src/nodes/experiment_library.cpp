@@ -30,7 +30,7 @@ Reference referenceOfSet(const Experiment& experiment, const std::string& set,
   if (set == "evaluation") return experiment.evaluationReference(static_cast<int>(index));
   if (set == "test") {
     requireIndexBelow(index, experiment.config().test_references, set);
-    return experiment.testReferences()[index];
+    return experiment.testReference(static_cast<int>(index));
   }
   throw std::invalid_argument("unknown reference set '" + set + "' (training | evaluation | test)");
 }

@@ -4,6 +4,7 @@
 #include <set>
 
 #include "../temporary_directory.hpp"
+#include "../test_config_dir.hpp"
 #include "ppo_tracking/experiment.hpp"
 #include "ppo_tracking/io/config_section.hpp"
 #include "ppo_tracking/reference/cubic_spline.hpp"
@@ -103,6 +104,16 @@ TEST(DiscontinuousReference, SquareWaveHasExactlyNSignChanges) {
                  SquareWaveReference::squareWave(k - 1, 100, n, 0.5);
     EXPECT_EQ(changes, n) << "n = " << n;
     EXPECT_EQ(SquareWaveReference::squareWave(0, 100, n, 0.5), 0.5);
+  }
+}
+
+TEST(Experiment, OneTestReferenceIsThatOfTheSet) {
+  for (const char* name : {"smooth", "discontinuities", "offsets"}) {
+    const Experiment experiment = Experiment::load(testing::configDir(), name);
+    const std::vector<Reference> set = experiment.testReferences();
+    for (int index : {0, 1, 57, static_cast<int>(set.size()) - 1})
+      EXPECT_EQ(experiment.testReference(index).values(), set[index].values())
+          << name << " test reference " << index;
   }
 }
 
