@@ -106,14 +106,14 @@ void PpoPolicyNode::reconfigure(const PpoPolicyConfig& config) {
 }
 
 bool PpoPolicyNode::queue(const std::string& subject,
-                          const std::function<PolicyWeights(const WeightsExpectation&)>& read,
+                          const std::function<PolicyController(const WeightsExpectation&)>& read,
                           bool exploring, const Random::State& stream, std::uint32_t version,
                           bool from_file, std::string& message) {
   InputStatistics& statistics = loop_.statistics();
   statistics.received();
   try {
-    next_.emplace(Policy{makePolicyController(read(expectationOf(layout_))), exploring,
-                         Random::fromState(stream), version, from_file});
+    next_.emplace(Policy{read(expectationOf(layout_)), exploring, Random::fromState(stream),
+                         version, from_file});
   } catch (const WeightsFileError& e) {
     const bool other_layout = e.reason() == WeightsFileError::Reason::Mismatch;
     statistics.reject(other_layout ? "weights of another layout" : "invalid weights", subject,
@@ -133,7 +133,9 @@ bool PpoPolicyNode::queue(const std::string& subject,
 bool PpoPolicyNode::loadPolicy(LoadPolicy::Request& request, LoadPolicy::Response& response) {
   response.ok = queue(
       "LoadPolicy (" + request.path + ")",
-      [&](const WeightsExpectation& expected) { return readWeightsFile(request.path, expected); },
+      [&](const WeightsExpectation& expected) {
+        return makePolicyController(readWeightsFile(request.path, expected));
+      },
       false, Random(0).state(), 0, true, response.message);
   if (response.ok) ROS_INFO("%s", response.message.c_str());
   return true;
@@ -147,8 +149,8 @@ bool PpoPolicyNode::setPolicy(SetPolicy::Request& request, SetPolicy::Response& 
       [&](const WeightsExpectation& expected) {
         const std::string source = "policy update (" + version + ")";
         if (update.in_process_ticket == 0)
-          return decodeWeights(std::string(update.weights.begin(), update.weights.end()), source,
-                               expected);
+          return makePolicyController(decodeWeights(
+              std::string(update.weights.begin(), update.weights.end()), source, expected));
         const std::shared_ptr<const PolicyWeights> weights =
             in_process_.take(update.in_process_ticket);
         if (!weights)
@@ -156,7 +158,7 @@ bool PpoPolicyNode::setPolicy(SetPolicy::Request& request, SetPolicy::Response& 
                                  source + ": no weights left in this process under ticket " +
                                      std::to_string(update.in_process_ticket));
         checkWeights(*weights, source, expected);
-        return *weights;
+        return makePolicyController(*weights);  // copies the actor only
       },
       update.exploring, streamState(update.exploration_state), update.version, false,
       response.message);

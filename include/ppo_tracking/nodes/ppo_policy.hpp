@@ -58,11 +58,11 @@ class PpoPolicyNode {
   void reconfigure(const PpoPolicyConfig& config);
   // A file's policy explores or evaluates as dynamic_reconfigure last said.
   void applyMode(Policy& policy) const;
-  // Reads weights with `read` (which checks them against the node's layout)
-  // and keeps them for the next episode; a refusal is counted, logged and
-  // returned as the message.
+  // Makes the policy with `read` (which checks its weights against the
+  // node's layout) and keeps it for the next episode; a refusal is counted,
+  // logged and returned as the message.
   bool queue(const std::string& subject,
-             const std::function<PolicyWeights(const WeightsExpectation&)>& read, bool exploring,
+             const std::function<PolicyController(const WeightsExpectation&)>& read, bool exploring,
              const Random::State& stream, std::uint32_t version, bool from_file,
              std::string& message);
 

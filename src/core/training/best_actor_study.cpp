@@ -7,6 +7,7 @@
 #include <set>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "../io/json_text.hpp"
 #include "ppo_tracking/control/evaluation.hpp"
@@ -77,9 +78,10 @@ BestActorStudyResult studyBestActor(const Experiment& experiment, const Argument
       }
     }
   }
+  const std::vector<Reference> test_references = experiment.testReferences();
   for (BestActorChoice& choice : result.choices) {
     PolicyController controller = makePolicyController(choice.best);
-    choice.test_rewards = scoreController(experiment, controller, experiment.testReferences());
+    choice.test_rewards = scoreController(experiment, controller, test_references);
   }
   result.episodes = training.episodesDone();
   result.evaluation_episode_seconds =
