@@ -18,11 +18,13 @@
        doc="one nodelet manager for the graph and the bench (as experiment.launch)"/>
   <arg name="manager" value="$(eval 'ppo_tracking_manager' if arg('nodelets') else '')"/>
   <arg name="threads" default="4" doc="worker threads of the nodelet manager"/>
+  <arg name="callback_group" default="graph" doc="of the manager's nodelets (manager.launch); empty: a thread per nodelet"/>
 
   <param name="use_sim_time" value="$(arg sim_time)"/>
   <include if="$(arg nodelets)" file="$(find ppo_tracking)/launch/manager.launch">
     <arg name="manager" value="$(arg manager)"/>
     <arg name="threads" value="$(arg threads)"/>
+    <arg name="callback_group" value="$(arg callback_group)"/>
   </include>
   <include file="$(find ppo_tracking)/launch/plant.launch">
     <arg name="manager" value="$(arg manager)"/>

@@ -46,7 +46,8 @@ def graph_run(options, kind, horizon, nodelets):
                            "experiment:=" + options.experiment, "controller:=" + kind,
                            "horizon:=" + horizon, "mode:=train",
                            "nodelets:=" + ("true" if nodelets else "false"),
-                           "episodes:=%d" % options.episodes, "results_root:=" + results])
+                           "episodes:=%d" % options.episodes, "results_root:=" + results]
+                          + options.roslaunch_args)
         run = run_seconds(results, options.experiment, options.argument)
     started = logged_at(log, "through the graph")
     trained = logged_at(log, "episode %d/%d" % (options.episodes, options.episodes))
@@ -76,6 +77,8 @@ def main():
     parser.add_argument("--repeat", type=int, default=1, help="runs of each; min and median")
     parser.add_argument("--modes", default="nodelets,processes",
                         help="graph modes to run: nodelets (one process), processes (one each)")
+    parser.add_argument("roslaunch_args", nargs="*", metavar="ARG:=VALUE",
+                        help="more arguments of experiment.launch (callback_group:=)")
     options = parser.parse_args()
     modes = options.modes.split(",")
     if not modes or any(m not in ("nodelets", "processes") for m in modes):

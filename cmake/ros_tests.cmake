@@ -41,6 +41,11 @@ foreach(controller cppo gppo rppo)
                            DEPENDENCIES ${PPO_TRACKING_NODES})
 endforeach()
 
+# The nodelets' callback groups, without a master.
+catkin_add_gtest(callback_group_test test/ros/callback_group_test.cpp)
+target_link_libraries(callback_group_test ppo_tracking_nodes GTest::gtest_main)
+ppo_tracking_target_options(callback_group_test)
+
 # ppo_tracking_rostest(<node> <test>...): the gtest node test/ros/<node>.cpp,
 # run by each test/ros/<test>.test.
 find_package(rostest REQUIRED)

@@ -18,6 +18,8 @@
        doc="every node a nodelet in one manager (one process, messages as shared pointers); false: a process per node. Default: true in lock-step"/>
   <arg name="manager" value="$(eval 'ppo_tracking_manager' if arg('nodelets') else '')"/>
   <arg name="manager_threads" default="4" doc="worker threads of the nodelet manager"/>
+  <arg name="callback_group" default="graph"
+       doc="the callback group of every nodelet (manager.launch): their callbacks run in turn on its one thread; empty: a thread per nodelet"/>
   <arg name="manager_prefix" default="" doc="launch-prefix of the nodelet manager (taskset -c 1)"/>
   <arg name="reference_set" default="test" doc="training | evaluation | test"/>
   <arg name="first_reference" default="0" doc="index of the first reference (its seed is the set's)"/>
@@ -78,6 +80,7 @@
   <include if="$(arg nodelets)" file="$(find ppo_tracking)/launch/manager.launch">
     <arg name="manager" value="$(arg manager)"/>
     <arg name="threads" value="$(arg manager_threads)"/>
+    <arg name="callback_group" value="$(arg callback_group)"/>
     <arg name="prefix" value="$(arg manager_prefix)"/>
   </include>
   <include file="$(find ppo_tracking)/launch/plant.launch">

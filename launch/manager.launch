@@ -12,7 +12,9 @@
   <arg name="required" default="true" doc="the launch ends with the manager"/>
   <arg name="prefix" default="" doc="launch-prefix of the manager: taskset -c 1, gdb -ex run --args"/>
   <arg name="threads" default="4"
-       doc="worker threads; each nodelet's callbacks run one at a time, on any of them"/>
+       doc="worker threads of the manager's own queues (its load and unload services)"/>
+  <arg name="callback_group" default="graph"
+       doc="the callback group of the manager's nodelets (nodelets.hpp): their callbacks run in turn on its one thread; empty: a thread per nodelet"/>
 
   <node name="$(arg manager)" pkg="nodelet" type="nodelet" args="manager" output="screen"
         launch-prefix="$(arg prefix)"
@@ -22,5 +24,6 @@
     <env name="MALLOC_MMAP_THRESHOLD_" value="67108864"/>
     <env name="MALLOC_TRIM_THRESHOLD_" value="268435456"/>
     <param name="num_worker_threads" value="$(arg threads)"/>
+    <param name="callback_group" value="$(arg callback_group)"/>
   </node>
 </launch>

@@ -6,7 +6,7 @@
   <arg name="load" value="$(eval 'ppo_tracking/plant ' + arg('manager') if arg('manager') else '')"/>
   <arg name="experiment" doc="smooth | discontinuities | offsets (config/experiments/)"/>
   <arg name="realtime" default="false" doc="advance on a 100 Hz wall timer instead of per torque"/>
-  <arg name="expected_subscribers" default="2" doc="shaft_speeds subscribers a reset waits for"/>
+  <arg name="expected_subscribers" default="2" doc="shaft_speeds subscribers a reset needs (else it answers retry)"/>
 
   <node name="plant" pkg="$(arg package)" type="$(arg type)" args="$(arg load)" output="screen" required="$(eval not arg('manager'))">
     <rosparam file="$(find ppo_tracking)/config/ros/plant_node.yaml" command="load"/>

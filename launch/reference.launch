@@ -7,7 +7,7 @@
   <arg name="experiment" doc="smooth | discontinuities | offsets (config/experiments/)"/>
   <arg name="horizon" doc="N: the controller sees r_k .. r_k+N (0 for PI)"/>
   <arg name="expected_subscribers" default="2"
-       doc="reference_horizon subscribers a reset waits for (the controller and the driver)"/>
+       doc="reference_horizon subscribers a reset needs (the controller and the driver; else it answers retry)"/>
 
   <node name="reference" pkg="$(arg package)" type="$(arg type)" args="$(arg load)" output="screen" required="$(eval not arg('manager'))">
     <rosparam file="$(find ppo_tracking)/config/ros/reference_node.yaml" command="load"/>

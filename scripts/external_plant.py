@@ -10,15 +10,14 @@ T_cl = T_cap sign(slip), discretised exactly (zero-order hold) and, with
 private ROS parameters: ~plant/{input_inertia, output_inertia,
 transmission_ratio, input_torque, output_damping, time_step, initial_slip}
 (config/plant.yaml loaded into the node) and ~lag_cutoff_frequency (0: none).
-The lock-step loop is the contract's: on ~reset_episode wait for
-~expected_subscribers on shaft_speeds and a ClutchTorque publisher, publish
-step 0, then one step per ClutchTorque of the current (episode, step), each
+The lock-step loop is the contract's: ~reset_episode answers retry until
+~expected_subscribers are on shaft_speeds and a ClutchTorque publisher is
+connected, then publishes step 0, then one step per ClutchTorque of the current (episode, step), each
 with a /clock tick. A higher-fidelity simulator or a test-bench bridge
 replaces `DriveTrain` and keeps the rest.
 """
 import math
 import threading
-import time
 
 import rospy
 from rosgraph_msgs.msg import Clock
@@ -82,20 +81,15 @@ class ExternalPlant:
         self.clock.publish(Clock(clock=stamp))
         return stamp
 
-    def connected(self, timeout=30.0):
-        until = time.monotonic() + timeout  # wall time: simulated time stands still here
-        while time.monotonic() < until and not rospy.is_shutdown():
-            if (self.speeds.get_num_connections() >= self.expected_subscribers
-                    and self.torques.get_num_connections() >= 1):
-                return True
-            time.sleep(0.01)
-        return False
+    def connected(self):
+        return (self.speeds.get_num_connections() >= self.expected_subscribers
+                and self.torques.get_num_connections() >= 1)
 
     def reset(self, request):
         if request.steps == 0 or request.episode == self.episode:
             return ResetEpisodeResponse(ok=False, message="needs steps > 0 and a new episode")
-        if not self.connected():
-            return ResetEpisodeResponse(ok=False, message="peers not connected")
+        if not self.connected():  # the driver asks again
+            return ResetEpisodeResponse(ok=False, retry=True, message="peers not connected")
         with self.lock:
             self.episode, self.steps, self.k = request.episode, request.steps, 0
             self.state = self.model.initial_state(request.initial_input_speed)

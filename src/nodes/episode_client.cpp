@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <numeric>
+#include <thread>
 
 #include "ppo_tracking/ResetEpisode.h"
 #include "ppo_tracking/nodes/peer_connections.hpp"
@@ -22,9 +23,12 @@ EpisodeClient::EpisodeClient(const ros::NodeHandle& handle, ros::WallDuration ep
     : handle_(handle),
       episode_timeout_(episode_timeout),
       reward_beta_(reward_beta),
-      collection_(collection),
-      spinner_(1, &queue_) {
-  handle_.setCallbackQueue(&queue_);
+      collection_(collection) {
+  // A nodelet's handle has its callback group's queue, served by the group's
+  // thread; an executable's has the global queue, which nothing spins while
+  // its run() holds the main thread.
+  const bool own_queue = handle_.getCallbackQueue() == ros::getGlobalCallbackQueue();
+  if (own_queue) handle_.setCallbackQueue(&queue_);
   speeds_ = handle_.subscribe("shaft_speeds", 1000, &EpisodeClient::onSpeeds, this,
                               ros::TransportHints().tcpNoDelay());
   horizon_ = handle_.subscribe("reference_horizon", 1000, &EpisodeClient::onHorizon, this,
@@ -35,10 +39,11 @@ EpisodeClient::EpisodeClient(const ros::NodeHandle& handle, ros::WallDuration ep
   if (collection_.transitions)
     transition_ = handle_.subscribe("transitions", 1000, &EpisodeClient::onTransition, this,
                                     ros::TransportHints().tcpNoDelay());
-  spinner_.start();
+  if (own_queue) spinner_.emplace(1, &queue_).start();
 }
 
 void EpisodeClient::waitForServices(ros::WallDuration timeout) {
+  peer_timeout_ = timeout;
   reference_reset_ = connectService<ResetEpisode>(handle_, "reference/reset_episode", timeout);
   plant_reset_ = connectService<ResetEpisode>(handle_, "plant/reset_episode", timeout);
 }
@@ -52,10 +57,23 @@ ResetEpisode::Response EpisodeClient::reset(ros::ServiceClient& service, const E
   reset.request.episode = spec.episode;
   reset.request.steps = reference.steps;
   reset.request.initial_input_speed = reference.initial_input_speed;
-  if (!service.call(reset)) throw EpisodeError("call of " + service.getService() + " failed");
+  const ros::WallTime deadline = ros::WallTime::now() + peer_timeout_;
+  for (;;) {
+    if (!service.call(reset)) throw EpisodeError("call of " + service.getService() + " failed");
+    if (reset.response.ok || !reset.response.retry || ros::WallTime::now() > deadline) break;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (stopped_) throw EpisodeError("stopped before episode " + std::to_string(spec.episode));
+    }
+    if (!ros::ok()) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
   if (!reset.response.ok)
     throw EpisodeError(service.getService() + " refused episode " + std::to_string(spec.episode) +
-                       ": " + reset.response.message);
+                       ": " + reset.response.message +
+                       (reset.response.retry ? " (peers not connected after " +
+                                                   std::to_string(peer_timeout_.toSec()) + " s)"
+                                             : ""));
   if (reset.response.steps == 0)
     throw EpisodeError(service.getService() + " answered episode " + std::to_string(spec.episode) +
                        " with steps = 0");

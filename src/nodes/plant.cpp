@@ -32,7 +32,6 @@ PlantNode::PlantNode(ros::NodeHandle& handle, ros::NodeHandle& private_handle,
                      const ParameterReader& parameters)
     : realtime_(parameters.boolean("realtime", false)),
       expected_subscribers_(parameters.integer("expected_subscribers", 1, 100, 2)),
-      peer_timeout_(parameters.seconds("peer_timeout", 30.0)),
       step_timeout_(parameters.seconds("step_timeout", 1.0)),
       max_capacity_torque_(parameters.number("max_capacity_torque", 0.0, 1e7, 1e4)),
       statistics_(private_handle),
@@ -55,10 +54,9 @@ PlantNode::PlantNode(ros::NodeHandle& handle, ros::NodeHandle& private_handle,
 }
 
 void PlantNode::startEpisode(const EpisodeRequest& request) {
-  if (!waitForSubscribers(speeds_, expected_subscribers_, peer_timeout_))
-    throw ResetRefused("peers not connected", describeSubscribers(speeds_, expected_subscribers_));
-  if (!waitForPublishers(torque_, 1, peer_timeout_))
-    throw ResetRefused("peers not connected", describePublishers(torque_, 1));
+  if (speeds_.getNumSubscribers() < expected_subscribers_)
+    throw PeersNotConnected(describeSubscribers(speeds_, expected_subscribers_));
+  if (torque_.getNumPublishers() < 1) throw PeersNotConnected(describePublishers(torque_, 1));
   environment_.emplace(request.experiment.makeEnvironment());
   environment_->reset(request.reference);
   episode_ = request.episode;

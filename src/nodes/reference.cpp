@@ -15,7 +15,6 @@ ReferenceNode::ReferenceNode(ros::NodeHandle& handle, ros::NodeHandle& private_h
                              const ParameterReader& parameters)
     : horizon_(parameters.integer("horizon", 0, 10000)),
       expected_subscribers_(parameters.integer("expected_subscribers", 1, 100, 1)),
-      peer_timeout_(parameters.seconds("peer_timeout", 30.0)),
       statistics_(private_handle),
       horizon_publisher_(handle.advertise<ReferenceHorizon>("reference_horizon", 100)),
       speeds_(handle.subscribe("shaft_speeds", 100, &ReferenceNode::onSpeeds, this,
@@ -24,11 +23,9 @@ ReferenceNode::ReferenceNode(ros::NodeHandle& handle, ros::NodeHandle& private_h
              [this](const EpisodeRequest& request) { startEpisode(request); }) {}
 
 void ReferenceNode::startEpisode(const EpisodeRequest& request) {
-  if (!waitForSubscribers(horizon_publisher_, expected_subscribers_, peer_timeout_))
-    throw ResetRefused("peers not connected",
-                       describeSubscribers(horizon_publisher_, expected_subscribers_));
-  if (!waitForPublishers(speeds_, 1, peer_timeout_))
-    throw ResetRefused("peers not connected", describePublishers(speeds_, 1));
+  if (horizon_publisher_.getNumSubscribers() < expected_subscribers_)
+    throw PeersNotConnected(describeSubscribers(horizon_publisher_, expected_subscribers_));
+  if (speeds_.getNumPublishers() < 1) throw PeersNotConnected(describePublishers(speeds_, 1));
   reference_ = request.reference;
   reference_class_ = request.experiment.referenceClass().name();
   episode_ = request.episode;

@@ -86,6 +86,10 @@ bool ResetEpisodeServer::serve(ResetEpisode::Request& request, ResetEpisode::Res
                        ", " + request.reference_set + " reference " +
                        std::to_string(request.reference_index) + ", " +
                        std::to_string(response.steps) + " steps";
+  } catch (const PeersNotConnected& e) {
+    response.ok = false;
+    response.retry = true;
+    response.message = e.what();
   } catch (const ResetRefused& e) {
     statistics_.reject(e.reason(),
                        "ResetEpisode (experiment '" + request.experiment + "', " +

@@ -59,7 +59,13 @@ class PlantRejection : public ::testing::Test {
     call.request.episode = episode;
     call.request.steps = steps;
     call.request.initial_input_speed = initial_input_speed;
-    EXPECT_TRUE(ros::service::call("/plant/reset_episode", call));
+    // As a driver does: asked again while the plant's peers connect.
+    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(10.0);
+    for (;;) {
+      EXPECT_TRUE(ros::service::call("/plant/reset_episode", call));
+      if (call.response.ok || !call.response.retry || ros::WallTime::now() > deadline) break;
+      ros::WallDuration(0.01).sleep();
+    }
     message = call.response.message;
     return call.response.ok;
   }
@@ -223,6 +229,30 @@ TEST_F(PlantRejection, StrayEpisodeIndexDisablesNoLaterReset) {
       Experiment::load(nodes::ParameterReader(ros::NodeHandle("~")).configDir(), "smooth")
           .testReferences()[0]);
   expectValidStep(0, 20.0);
+}
+
+// A reset before the plant's peers are connected is answered at once with
+// retry, not counted as a rejection, and succeeds once they are back.
+TEST_F(PlantRejection, ResetWithoutItsPeersAsksForRetry) {
+  const std::uint64_t before =
+      test::rejections(test::statistics(kStatistics), "peers not connected");
+  speeds_.reset();  // the plant's only shaft_speeds subscriber goes
+  ResetEpisode call;
+  call.request.reference_set = "test";
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(10.0);
+  do {  // until the plant sees the subscriber gone
+    call.request.episode = ++last_episode_;
+    ASSERT_TRUE(ros::service::call("/plant/reset_episode", call));
+  } while (call.response.ok && ros::WallTime::now() < deadline);
+  EXPECT_FALSE(call.response.ok);
+  EXPECT_TRUE(call.response.retry);
+  EXPECT_NE(call.response.message.find("shaft_speeds has 0 of 1 subscribers"), std::string::npos)
+      << call.response.message;
+  EXPECT_EQ(test::rejections(test::statistics(kStatistics), "peers not connected"), before);
+  speeds_ = std::make_unique<test::MessageLog<ShaftSpeeds>>(*handle_, "shaft_speeds");
+  std::string message;
+  ASSERT_TRUE(reset("", ++last_episode_, message)) << message;
+  EXPECT_TRUE(speeds_->waitFor(last_episode_, 0, kTimeout));
 }
 
 }  // namespace

@@ -67,7 +67,9 @@ class EpisodeClient {
                 double reward_beta, EpisodeCollection collection = {});
 
   // Connects to the reset services, before the first play(); throws
-  // std::runtime_error when one is not there within the timeout.
+  // std::runtime_error when one is not there within the timeout. A reset
+  // answered with retry (the node's peers not connected yet) is asked again
+  // every millisecond for up to the same timeout, from play()'s thread.
   void waitForServices(ros::WallDuration timeout);
   // Throws EpisodeError when a reset is refused or the episode (with its
   // transitions) does not end within the episode timeout.
@@ -96,6 +98,7 @@ class EpisodeClient {
   ros::CallbackQueue queue_;
   ros::NodeHandle handle_;
   ros::WallDuration episode_timeout_;
+  ros::WallDuration peer_timeout_{30.0};
   double reward_beta_;
   EpisodeCollection collection_;
   ros::ServiceClient reference_reset_;
@@ -125,7 +128,7 @@ class EpisodeClient {
   bool ended_ = false;
   bool stopped_ = false;
 
-  ros::AsyncSpinner spinner_;  // last: stops before the members it serves go
+  std::optional<ros::AsyncSpinner> spinner_;  // last: stops before the members it serves go
 };
 
 }  // namespace ppo_tracking::nodes

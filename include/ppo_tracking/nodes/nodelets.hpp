@@ -1,25 +1,28 @@
 #pragma once
 
 #include <nodelet/nodelet.h>
-#include <ros/callback_queue.h>
 #include <ros/console.h>
 #include <ros/init.h>
 #include <ros/node_handle.h>
-#include <ros/spinner.h>
 
 #include <exception>
 #include <memory>
+#include <string>
 #include <thread>
+
+#include "ppo_tracking/nodes/callback_group.hpp"
 
 namespace ppo_tracking::nodes {
 
 // A node class as a nodelet, built from the same class as its executable (as
 // robot_localization builds ekf_localization_node and its nodelet from one
-// RosFilter). The node's handles serve their callbacks from a queue of the
-// nodelet's own with one thread: they never run concurrently, as under the
-// executable's ros::spin(), and a message from another nodelet wakes that
-// one thread. Through the manager's queues it would wake two, the manager's
-// dispatcher and then a worker: a lock-step step took 1.3-1.5x as long
+// RosFilter). The node's handles serve their callbacks from the queue of a
+// CallbackGroup with one thread: they never run concurrently, as under the
+// executable's ros::spin(). The group is the nodelet's private parameter
+// ~callback_group, else the manager's ~callback_group (manager.launch: one
+// group for the whole graph), else a group of its own. Through the manager's
+// queues a message would wake two threads, the manager's dispatcher and then
+// a worker; through a group it wakes none when sender and receiver share it
 // (bench/README.md).
 // A constructor that throws (a missing parameter) shuts the manager down
 // with ROS_FATAL, as the executable exits: rethrowing would fail the load,
@@ -27,25 +30,37 @@ namespace ppo_tracking::nodes {
 // callback queue (nodelet_core #122, fixed in 1.11).
 template <typename Node>
 class SpinningNodelet : public nodelet::Nodelet {
+ public:
+  ~SpinningNodelet() override {
+    if (group_) group_->whilePaused([this] { node_.reset(); });
+  }
+
  protected:
   void onInit() override {
     ros::NodeHandle handle = getNodeHandle();
     ros::NodeHandle private_handle = getPrivateNodeHandle();
-    handle.setCallbackQueue(&queue_);
-    private_handle.setCallbackQueue(&queue_);
+    group_ = CallbackGroup::join(groupName(private_handle));
+    handle.setCallbackQueue(group_->queue());
+    private_handle.setCallbackQueue(group_->queue());
     try {
       node_ = std::make_unique<Node>(handle, private_handle);
     } catch (const std::exception& e) {
       ROS_FATAL("%s: %s", getName().c_str(), e.what());
       ros::requestShutdown();
-      return;
     }
-    spinner_.start();
   }
 
-  ros::CallbackQueue queue_;
   std::unique_ptr<Node> node_;
-  ros::AsyncSpinner spinner_{1, &queue_};  // last: stops before the node goes
+
+ private:
+  std::string groupName(const ros::NodeHandle& private_handle) const {
+    std::string group;
+    if (!private_handle.getParam("callback_group", group))
+      ros::NodeHandle("~").param<std::string>("callback_group", group, "");  // the manager's
+    return group.empty() ? getName() : group;
+  }
+
+  std::shared_ptr<CallbackGroup> group_;
 };
 
 // A node whose job is one blocking run() (the trainer, the evaluator): run()

@@ -49,7 +49,6 @@ class PlantNode {
 
   const bool realtime_;
   const std::uint32_t expected_subscribers_;
-  const ros::WallDuration peer_timeout_;
   const ros::WallDuration step_timeout_;
   const double max_capacity_torque_;
   InputStatistics statistics_;

@@ -33,7 +33,6 @@ class ReferenceNode {
 
   const int horizon_;
   const std::uint32_t expected_subscribers_;
-  const ros::WallDuration peer_timeout_;
   InputStatistics statistics_;
   std::optional<Reference> reference_;
   std::string reference_class_;

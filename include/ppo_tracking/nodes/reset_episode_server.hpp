@@ -26,6 +26,16 @@ class ResetRefused : public std::runtime_error {
   std::string reason_;
 };
 
+// A reset refused only for now: the lock-step peers the node publishes to or
+// hears from are not all connected. Answered with retry = true and not
+// counted as a rejection: the driver asks again (EpisodeClient), so no
+// callback waits for connections.
+class PeersNotConnected : public ResetRefused {
+ public:
+  explicit PeersNotConnected(const std::string& message)
+      : ResetRefused("peers not connected", message) {}
+};
+
 // What a valid ResetEpisode request asks for.
 struct EpisodeRequest {
   const Experiment& experiment;
@@ -36,7 +46,8 @@ struct EpisodeRequest {
 // Serves ~reset_episode for the plant and the reference node. Reads
 // ~experiment (the default of requests that name none) and ~config_dir,
 // resolves each request to an experiment and a reference and hands them to
-// `start`, which may still refuse by throwing ResetRefused. A request names
+// `start`, which may still refuse by throwing ResetRefused (or
+// PeersNotConnected, answered with retry = true). A request names
 // an experiment of ~config_dir/experiments/ by its stem, never a path. The
 // new episode's index must differ from the current one (any other index: a
 // relaunched driver starts again at 1, and a bogus index disables nothing),
