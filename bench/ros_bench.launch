@@ -14,7 +14,7 @@
   <arg name="realtime" value="$(eval arg('bench') == 'realtime')"/>
   <arg name="sim_time" default="$(eval not arg('realtime'))"
        doc="/use_sim_time: true as in lock-step evaluation, false as in training"/>
-  <arg name="nodelets" default="$(eval not arg('realtime'))"
+  <arg name="nodelets" default="true"
        doc="one nodelet manager for the graph and the bench (as experiment.launch)"/>
   <arg name="manager" value="$(eval 'ppo_tracking_manager' if arg('nodelets') else '')"/>
   <arg name="threads" default="4" doc="worker threads of the nodelet manager"/>

@@ -14,8 +14,8 @@
        doc="N future reference values of the oracle, GPPO-N and RPPO-N (PI and CPPO see none)"/>
   <arg name="mode" default="evaluate" doc="evaluate | train (cppo, gppo, rppo)"/>
   <arg name="realtime" default="false" doc="plant on a 100 Hz wall timer instead of lock-step"/>
-  <arg name="nodelets" default="$(eval not arg('realtime'))"
-       doc="every node a nodelet in one manager (one process, messages as shared pointers); false: a process per node. Default: true in lock-step"/>
+  <arg name="nodelets" default="true"
+       doc="every node a nodelet in one manager (one process, messages as shared pointers); false: a process per node"/>
   <arg name="manager" value="$(eval 'ppo_tracking_manager' if arg('nodelets') else '')"/>
   <arg name="manager_threads" default="4" doc="worker threads of the nodelet manager"/>
   <arg name="callback_group" default="graph"

@@ -52,8 +52,11 @@ void CallbackGroup::whilePaused(const std::function<void()>& task) {
   }
   std::lock_guard<std::mutex> lock(pause_mutex_);
   stop();
+  struct Restart {  // also when task throws (a node's constructor refusing its parameters)
+    CallbackGroup& group;
+    ~Restart() { group.start(); }
+  } restart{*this};
   task();
-  start();
 }
 
 }  // namespace ppo_tracking::nodes

@@ -34,8 +34,7 @@ ControllerLoop::ControllerLoop(ros::NodeHandle& handle, ros::NodeHandle& private
                  act(speeds, reference);
                }),
       controller_for_episode_(std::move(controller_for_episode)),
-      hooks_(std::move(hooks)),
-      torque_(handle.advertise<ClutchTorque>("clutch_torque", 100)) {
+      hooks_(std::move(hooks)) {
   const ros::TransportHints lock_step = ros::TransportHints().tcpNoDelay();
   speeds_ = handle.subscribe<ShaftSpeeds>(
       "shaft_speeds", 100,
@@ -49,6 +48,11 @@ ControllerLoop::ControllerLoop(ros::NodeHandle& handle, ros::NodeHandle& private
         pairing_.addHorizon(*reference, ros::WallTime::now());
       },
       ros::VoidConstPtr(), lock_step);
+  // Advertised after both subscriptions: a plant that sees this publisher
+  // (its reset needs one) knows the controller hears its steps, also in one
+  // process, where its subscriber count cannot tell (roscpp keeps one
+  // connection per topic and process).
+  torque_ = handle.advertise<ClutchTorque>("clutch_torque", 100);
   statistics_.diagnostics().add(
       "step latency", [this](diagnostic_updater::DiagnosticStatusWrapper& status) {
         const std::uint64_t total = latency_.total();

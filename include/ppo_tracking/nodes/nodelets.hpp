@@ -43,7 +43,9 @@ class SpinningNodelet : public nodelet::Nodelet {
     handle.setCallbackQueue(group_->queue());
     private_handle.setCallbackQueue(group_->queue());
     try {
-      node_ = std::make_unique<Node>(handle, private_handle);
+      // The group's thread is serving already: paused, it runs none of the
+      // node's callbacks before its constructor is done.
+      group_->whilePaused([&] { node_ = std::make_unique<Node>(handle, private_handle); });
     } catch (const std::exception& e) {
       ROS_FATAL("%s: %s", getName().c_str(), e.what());
       ros::requestShutdown();
