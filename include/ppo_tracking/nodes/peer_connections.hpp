@@ -13,10 +13,11 @@
 namespace ppo_tracking::nodes {
 
 // A lock-step message published before its subscriber is connected is lost
-// and stalls the loop, so every lock-step publisher first waits for the
-// peers it expects. These wait in the caller's thread (connections are made
-// by roscpp's own threads) until the peers are there, ROS shuts down or the
-// timeout passes.
+// and stalls the loop. Resets do not wait (they answer retry, see
+// PeersNotConnected); a controller's torque and a transition wait with
+// these, as do the tests. They wait in the caller's thread (connections are
+// made by roscpp's own threads) until the peers are there, ROS shuts down or
+// the timeout passes.
 bool waitForSubscribers(const ros::Publisher& publisher, std::uint32_t count,
                         ros::WallDuration timeout);
 bool waitForPublishers(const ros::Subscriber& subscriber, std::uint32_t count,
