@@ -35,7 +35,9 @@ CallbackGroup::~CallbackGroup() { stop(); }
 void CallbackGroup::start() {
   serving_ = true;
   thread_ = std::thread([this] {
+    serving_thread_ = std::this_thread::get_id();
     while (serving_) queue_.callAvailable(ros::WallDuration(0.1));
+    serving_thread_ = std::thread::id();
   });
 }
 
@@ -46,7 +48,7 @@ void CallbackGroup::stop() {
 }
 
 void CallbackGroup::whilePaused(const std::function<void()>& task) {
-  if (std::this_thread::get_id() == thread_.get_id()) {  // from a callback: none other runs
+  if (std::this_thread::get_id() == serving_thread_) {  // from a callback: none other runs
     task();
     return;
   }

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <boost/make_shared.hpp>
 
+#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <functional>
@@ -101,6 +102,36 @@ TEST(CallbackGroup, APauseFromItsOwnThreadRunsAtOnce) {
     });
   });
   EXPECT_TRUE(waitFor(mutex, changed, [&] { return paused_task_ran; }));
+}
+
+TEST(CallbackGroup, PausesFromSeveralThreadsTakeTurnsAndHoldEveryCallback) {
+  auto group = CallbackGroup::join("turns");
+  std::mutex mutex;
+  std::condition_variable changed;
+  std::atomic<bool> paused{false};
+  std::atomic<int> overlapping_pauses{0}, callbacks_during_pauses{0};
+  int served = 0;
+  auto pauses = [&] {
+    for (int i = 0; i < 50; ++i) {
+      add(*group, [&] {
+        if (paused) ++callbacks_during_pauses;
+        std::lock_guard<std::mutex> lock(mutex);
+        ++served;
+        changed.notify_all();
+      });
+      group->whilePaused([&] {
+        if (paused.exchange(true)) ++overlapping_pauses;
+        std::this_thread::sleep_for(std::chrono::microseconds(200));
+        paused = false;
+      });
+    }
+  };
+  std::thread first(pauses), second(pauses);
+  first.join();
+  second.join();
+  EXPECT_EQ(overlapping_pauses, 0);
+  EXPECT_EQ(callbacks_during_pauses, 0);
+  EXPECT_TRUE(waitFor(mutex, changed, [&] { return served == 100; })) << served << " served";
 }
 
 }  // namespace

@@ -45,6 +45,9 @@ class CallbackGroup {
   std::mutex pause_mutex_;  // one whilePaused at a time
   std::atomic<bool> serving_{false};
   std::thread thread_;  // not ros::AsyncSpinner: its thread ends at ros::shutdown
+  // Set by the serving thread itself: whilePaused reads it from any thread
+  // while another may be restarting thread_.
+  std::atomic<std::thread::id> serving_thread_{};
 };
 
 }  // namespace ppo_tracking::nodes
