@@ -24,3 +24,17 @@ function(ppo_tracking_add_epoch_autograd_tests)
                      $<TARGET_FILE:ppo_epoch_dump> --backend ${backend})
   endforeach()
 endfunction()
+
+# The products, networks, agent and epoch again on libxsmm's AVX2 kernels,
+# what a build from here runs on a CPU without AVX-512: LIBXSMM_TARGET=hsw
+# forces them on this one, and both tests check that it did.
+function(ppo_tracking_add_avx2_fallback_tests)
+  add_test(NAME unit_tests_on_avx2_kernels
+           COMMAND $<TARGET_FILE:ppo_tracking_unit_tests>
+                   --gtest_filter=Backends/MatrixProductsTest.*:MlpTest.*:PpoAgentTest.*)
+  add_test(NAME ppo_epoch_autograd_libxsmm_avx2
+           COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/autograd/ppo_epoch_autograd_test.py
+                   $<TARGET_FILE:ppo_epoch_dump> --backend libxsmm --dispatch hsw)
+  set_tests_properties(unit_tests_on_avx2_kernels ppo_epoch_autograd_libxsmm_avx2
+                       PROPERTIES ENVIRONMENT LIBXSMM_TARGET=hsw)
+endfunction()

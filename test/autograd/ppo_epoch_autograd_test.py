@@ -8,8 +8,12 @@ the gradients (critic, actor, log std), the updated networks (actor, log
 std, critic, target critic after its soft update) and Adam's moments must
 agree within float tolerance.
 
-    ppo_epoch_autograd_test.py <ppo_epoch_dump> [--backend libxsmm|eigen]
+    ppo_epoch_autograd_test.py <ppo_epoch_dump> [--backend libxsmm|eigen] [--dispatch TARGET]
+
+--dispatch: the product dispatch target the engine must report (hsw when
+LIBXSMM_TARGET=hsw forces libxsmm's AVX2 kernels).
 """
+import argparse
 import json
 import math
 import subprocess
@@ -20,7 +24,8 @@ import torch
 from torch import nn
 
 DUMP = None
-BACKEND_ARGS = []
+BACKEND = "libxsmm"
+DISPATCH = None
 
 
 class NegativeReLU(nn.Module):
@@ -56,7 +61,7 @@ def column(values):
 class EpochAgainstAutograd(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
-        output = subprocess.run([DUMP] + BACKEND_ARGS, check=True, capture_output=True,
+        output = subprocess.run([DUMP, "--backend", BACKEND], check=True, capture_output=True,
                                 text=True).stdout
         cls.dump = json.loads(output)
 
@@ -173,6 +178,11 @@ class EpochAgainstAutograd(unittest.TestCase):
             self.assertGreater(epoch["clip_fraction"], 0.1)
             self.assertLess(epoch["clip_fraction"], 0.9)
 
+    def test_products_ran_on_the_expected_dispatch_target(self):
+        if DISPATCH is None:
+            self.skipTest("no --dispatch given")
+        self.assertEqual(self.dump["dispatch"], DISPATCH)
+
     def test_soft_update_changed_the_target(self):
         """The check above covers the soft update only if it moved the target."""
         first = self.dump["initial"]["target_critic"][0]["weight"]
@@ -181,7 +191,11 @@ class EpochAgainstAutograd(unittest.TestCase):
 
 
 if __name__ == "__main__":
-    DUMP = sys.argv[1]
-    BACKEND_ARGS = sys.argv[2:4]
+    parser = argparse.ArgumentParser()
+    parser.add_argument("dump")
+    parser.add_argument("--backend", choices=["libxsmm", "eigen"], default="libxsmm")
+    parser.add_argument("--dispatch")
+    options, unittest_arguments = parser.parse_known_args()
+    DUMP, BACKEND, DISPATCH = options.dump, options.backend, options.dispatch
     torch.set_num_threads(1)
-    unittest.main(argv=[sys.argv[0]] + sys.argv[4:])
+    unittest.main(argv=[sys.argv[0]] + unittest_arguments)

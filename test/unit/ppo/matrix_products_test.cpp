@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+
 #include "ppo_tracking/random.hpp"
 
 namespace ppo_tracking {
@@ -46,6 +48,10 @@ TEST_P(MatrixProductsTest, DispatchTargetNamesTheBackend) {
   const std::string target = productDispatchTarget();
   EXPECT_FALSE(target.empty());
   EXPECT_EQ(target == "eigen", GetParam() == ProductBackend::Eigen) << target;
+  const char* forced = std::getenv("LIBXSMM_TARGET");
+  if (forced && GetParam() == ProductBackend::Libxsmm) {
+    EXPECT_EQ(target, forced) << "libxsmm did not take the target LIBXSMM_TARGET forces";
+  }
 }
 
 Eigen::MatrixXd activated(Activation activation, const Eigen::MatrixXd& z) {
