@@ -4,9 +4,12 @@ Reads <results>/best_actor/<experiment>/<ARGUMENT>/run_*/best_actor_study.json:
 per run, the best actor as 1, 5, 10, ... evaluation references choose it in
 one training run, with its test rewards. Per row and K: the mean, spread
 and worst of the run means, how many runs changed their best actor against
-K = 1, and what the K - 1 further evaluation episodes cost in time.
+K = 1, in how many runs that scores better or worse (with the one-sided sign
+test of "better"), and what the K - 1 further evaluation episodes cost in
+time.
 """
 import glob
+import math
 import os
 import statistics
 
@@ -47,16 +50,34 @@ def extra_seconds(study, count):
     return (count - 1) * study["evaluations"] * study["evaluation_episode_seconds"]
 
 
+def sign_test_p(better, worse):
+    """One-sided sign test: P(at least `better` of better + worse fair coins
+    come up "better"); ties are left out."""
+    n = better + worse
+    return sum(math.comb(n, k) for k in range(better, n + 1)) / 2 ** n
+
+
+def paired(means, baseline):
+    if means is baseline:
+        return "-"
+    better = sum(m > b for m, b in zip(means, baseline))
+    worse = sum(m < b for m, b in zip(means, baseline))
+    return f"{better} / {worse} (p = {sign_test_p(better, worse):.2g})"
+
+
 def row_table(experiment, argument, studies):
     counts = sorted(by_count(studies[0]))
     most = counts[-1]
     runs = f"{len(studies)} run" + ("" if len(studies) == 1 else "s")
     lines = [f"#### {argument} on {experiment}: {runs}", "",
              "| K | mean of run means | std of run means | median | worst run | "
-             "best actor changed vs K = 1 | time of the K evaluations per run |",
-             "|---|---:|---:|---:|---|---:|---:|"]
+             "best actor changed vs K = 1 | better / worse than K = 1 (sign test) | "
+             "time of the K evaluations per run |",
+             "|---|---:|---:|---:|---|---:|---:|---:|"]
+    baseline = [by_count(s)[counts[0]]["test_mean"] for s in studies]
     for count in counts:
-        means = [by_count(s)[count]["test_mean"] for s in studies]
+        means = baseline if count == counts[0] else [by_count(s)[count]["test_mean"]
+                                                      for s in studies]
         worst = min(range(len(studies)), key=lambda i: means[i])
         changed = sum(by_count(s)[count]["best_episode"] != by_count(s)[counts[0]]["best_episode"]
                       for s in studies)
@@ -69,7 +90,8 @@ def row_table(experiment, argument, studies):
         spread = f"{sample_std(means):.3g}" if len(means) > 1 else "-"
         lines.append(f"| {count} | {statistics.fmean(means):.5g} | {spread} | "
                      f"{statistics.median(means):.5g} | run {studies[worst]['run']}: "
-                     f"{means[worst]:.5g} | {changed} | {statistics.fmean(cost):.2f} s "
+                     f"{means[worst]:.5g} | {changed} | {paired(means, baseline)} | "
+                     f"{statistics.fmean(cost):.2f} s "
                      f"({share:.2f} %) |")
     lines += ["", "| run | " + " | ".join(f"K = {c}: test (best episode)" for c in counts) + " |",
               "|---|" + "---:|" * len(counts)]

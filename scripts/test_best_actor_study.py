@@ -36,10 +36,17 @@ class BestActorSectionTest(unittest.TestCase):
         self.assertIn("GPPO1 on offsets: 2 runs", section)
         # K = 1: worst is run 1 at -0.5, nothing changed; 200 x 1 ms = 0.2 s of
         # 100 - 4 x 200 x 1 ms = 99.2 s.
-        self.assertIn("| 1 | -0.3 | 0.283 | -0.3 | run 1: -0.5 | 0 | 0.20 s (0.20 %) |", section)
-        self.assertIn("| 5 | -0.15 | 0.0707 | -0.15 | run 1: -0.2 | 1 | 1.00 s (1.01 %) |",
+        self.assertIn("| 1 | -0.3 | 0.283 | -0.3 | run 1: -0.5 | 0 | - | 0.20 s (0.20 %) |",
                       section)
+        self.assertIn("| 5 | -0.15 | 0.0707 | -0.15 | run 1: -0.2 | 1 | 1 / 0 (p = 0.5) | "
+                      "1.00 s (1.01 %) |", section)
         self.assertIn("| 1 | -0.5 (900) | -0.2 (700) |", section)
+
+    def test_sign_test_of_the_better_runs(self):
+        self.assertAlmostEqual(best_actor_study.sign_test_p(10, 3), 378 / 8192)
+        self.assertAlmostEqual(best_actor_study.sign_test_p(11, 1), 13 / 4096)
+        self.assertEqual(best_actor_study.sign_test_p(0, 0), 1.0)
+        self.assertEqual(best_actor_study.sign_test_p(0, 4), 1.0)
 
     def test_no_study_is_no_section(self):
         with tempfile.TemporaryDirectory() as results:
