@@ -6,6 +6,7 @@
 //   bench_ppo_update [--epochs N] [--dimension D] [--torch-script PATH]
 // Run it pinned (taskset -c 1): every figure is the best of several rounds.
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
@@ -147,6 +148,40 @@ void run(std::vector<Product>& products) {
   }
 }
 
+// GFLOP/s of the three products of the network's largest layer (forward
+// without bias and activation, weight gradient, input gradient), each called
+// again and again on the same operands, warm in cache. The fastest of them is
+// a rate no product of the epoch beats, so the epoch's FLOP at it bound the
+// epoch's rate.
+struct LargestLayerRates {
+  std::string shape;
+  double forward, weight_gradient, input_gradient;
+  double fastest() const { return std::max({forward, weight_gradient, input_gradient}); }
+};
+
+LargestLayerRates largestLayerRates(const MlpShape& shape, int columns) {
+  int largest = 0;
+  for (int l = 1; l < shape.layers(); ++l)
+    if (shape.layerInputs(l) * shape.layerOutputs(l) >
+        shape.layerInputs(largest) * shape.layerOutputs(largest))
+      largest = l;
+  const int in = shape.layerInputs(largest), out = shape.layerOutputs(largest);
+  using Eigen::MatrixXf;
+  const double flops = 2.0 * in * out * columns;
+  auto rate = [&](Product::Kind kind, int a_rows, int a_columns, int b_rows, int c_rows,
+                  int c_columns) {
+    std::vector<Product> one{{kind, MatrixXf::Random(a_rows, a_columns),
+                              MatrixXf::Random(b_rows, columns), MatrixXf(c_rows, c_columns),
+                              Eigen::VectorXf(), Activation::Linear}};
+    return flops * bestRate(2000, [&] { run(one); }) / 1e9;
+  };
+  return {std::to_string(out) + " x " + std::to_string(in) + ", " + std::to_string(columns) +
+              " columns",
+          rate(Product::Forward, out, in, in, out, columns),         // W a
+          rate(Product::WeightGradient, out, columns, in, out, in),  // delta a^T
+          rate(Product::InputGradient, out, in, out, in, columns)};  // W^T delta
+}
+
 // Epochs per second of a fresh agent on `buffer`.
 double epochsPerSecond(int dimension, const ReplayBuffer& buffer, int epochs_per_round,
                        float& sink) {
@@ -220,6 +255,7 @@ int main(int argc, char** argv) {
     run(actor_products);
   });
   const double gflops = flopsPerEpoch(agent) * ours / 1e9;
+  const LargestLayerRates largest = largestLayerRates(critic, p.batch_size);
 
   std::printf("PPO epoch: batch %d, networks %s and %s\n", p.batch_size, actor.describe().c_str(),
               critic.describe().c_str());
@@ -227,12 +263,22 @@ int main(int argc, char** argv) {
   std::printf("ours, libxsmm (%s): %.1f epochs/s (best of 10 rounds of %d epochs)\n",
               target.c_str(), ours, epochs_per_round);
   std::printf("ours, Eigen only:    %.1f epochs/s\n", eigen);
-  const int torch_epochs = std::max(200, epochs / 5);
+  // PyTorch's rate varies between processes by up to 40 % on one machine
+  // (memory placement; each process is steady within itself): the peer at
+  // its best is the fastest of a few processes.
+  const int torch_epochs = std::max(200, epochs / 5), torch_processes = 3;
   for (const char* blas : {"default", "openblas"}) {
-    const double torch = torchEpochsPerSecond(torch_script, blas, torch_epochs, dimension);
+    double torch = -1, slowest = 1e300;
+    for (int process = 0; process < torch_processes; ++process) {
+      const double rate = torchEpochsPerSecond(torch_script, blas, torch_epochs, dimension);
+      torch = std::max(torch, rate);
+      slowest = std::min(slowest, rate);
+    }
     if (torch > 0) {
-      std::printf("PyTorch, %-8s BLAS: %.1f epochs/s; ours %.2f x, Eigen only %.2f x\n", blas,
-                  torch, ours / torch, eigen / torch);
+      std::printf(
+          "PyTorch, %-8s BLAS: %.1f epochs/s (fastest of %d processes, slowest %.1f); "
+          "ours %.2f x, Eigen only %.2f x\n",
+          blas, torch, torch_processes, slowest, ours / torch, eigen / torch);
     } else {
       std::printf("PyTorch, %-8s BLAS: not available\n", blas);
     }
@@ -241,6 +287,11 @@ int main(int argc, char** argv) {
               100 * gflops / kCorePeakGflops, kCorePeakGflops);
   std::printf("matrix products alone: %.1f epochs/s = %.0f%% of the epoch (%.1f GFLOP/s)\n",
               product_rate, 100 * ours / product_rate, flopsPerEpoch(agent) * product_rate / 1e9);
+  std::printf(
+      "largest layer's products alone, warm (%s): forward %.1f, weight gradient %.1f, input "
+      "gradient %.1f GFLOP/s;\n  the epoch's FLOP at the fastest: %.1f epochs/s at most\n",
+      largest.shape.c_str(), largest.forward, largest.weight_gradient, largest.input_gradient,
+      largest.fastest() * 1e9 / flopsPerEpoch(agent));
   std::printf("acting:  %.2f us per step (actor forward, one sample)\n", seconds_per_step * 1e6);
   const double run_seconds = kRunEpochs / ours + kRunSteps * seconds_per_step;
   std::printf("one full run (%.0f epochs + %.0f steps): %.0f s = %.1f min\n", kRunEpochs, kRunSteps,
