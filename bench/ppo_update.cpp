@@ -182,15 +182,21 @@ LargestLayerRates largestLayerRates(const MlpShape& shape, int columns) {
           rate(Product::InputGradient, out, in, out, in, columns)};  // W^T delta
 }
 
-// Epochs per second of a fresh agent on `buffer`.
+// Epochs per second on `buffer`: the fastest of a few fresh agents (each
+// with its own allocations, as PyTorch's processes below have theirs).
 double epochsPerSecond(int dimension, const ReplayBuffer& buffer, int epochs_per_round,
                        float& sink) {
-  const PpoHyperParameters parameters;
-  PpoAgent agent(dimension, parameters);
-  Random random(2);
-  for (int h = 0; h < 50; ++h) agent.update(buffer, random);  // warm-up (and JIT)
-  return bestRate(epochs_per_round,
-                  [&] { sink += static_cast<float>(agent.update(buffer, random).critic_loss); });
+  double fastest = 0;
+  for (int trial = 0; trial < 3; ++trial) {
+    const PpoHyperParameters parameters;
+    PpoAgent agent(dimension, parameters);
+    Random random(2);
+    for (int h = 0; h < 50; ++h) agent.update(buffer, random);  // warm-up (and JIT)
+    fastest = std::max(fastest, bestRate(epochs_per_round, [&] {
+                         sink += static_cast<float>(agent.update(buffer, random).critic_loss);
+                       }));
+  }
+  return fastest;
 }
 
 }  // namespace
@@ -260,8 +266,9 @@ int main(int argc, char** argv) {
   std::printf("PPO epoch: batch %d, networks %s and %s\n", p.batch_size, actor.describe().c_str(),
               critic.describe().c_str());
   std::printf("matrix products per epoch: %.1f MFLOP\n", flopsPerEpoch(agent) / 1e6);
-  std::printf("ours, libxsmm (%s): %.1f epochs/s (best of 10 rounds of %d epochs)\n",
-              target.c_str(), ours, epochs_per_round);
+  std::printf(
+      "ours, libxsmm (%s): %.1f epochs/s (fastest of 3 agents, best of 10 rounds of %d epochs)\n",
+      target.c_str(), ours, epochs_per_round);
   std::printf("ours, Eigen only:    %.1f epochs/s\n", eigen);
   // PyTorch's rate varies between processes by up to 40 % on one machine
   // (memory placement; each process is steady within itself): the peer at
