@@ -23,7 +23,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from best_actor_study import best_actor_section  # noqa: E402
+from best_actor_study import best_actor_section, by_count, study_rows  # noqa: E402
 from paper_claims import claims_section  # noqa: E402
 from result_files import ResultFileError, read_json, read_rows  # noqa: E402
 from result_statistics import mean_std, sample_std  # noqa: E402
@@ -227,6 +227,35 @@ def plot_rewards(experiment, rows, out_dir):
     return out
 
 
+def plot_best_actor(results, out_dir):
+    """The best-actor study, a panel per row: the test cost of each run's
+    chosen actor against K (a grey line per run) and the mean of the runs."""
+    rows = study_rows(results)
+    if not rows:
+        return None
+    figure, axes = plt.subplots(1, len(rows), figsize=(4.5 * len(rows), 4), squeeze=False)
+    for axis, ((experiment, argument), studies) in zip(axes[0], sorted(rows.items())):
+        counts = sorted(by_count(studies[0]))
+        costs = [[-by_count(s)[c]["test_mean"] for c in counts] for s in studies]
+        for run in costs:
+            axis.plot(counts, run, color="tab:gray", alpha=0.6, marker="o", markersize=3)
+        axis.plot(counts, [sum(run[i] for run in costs) / len(costs) for i in range(len(counts))],
+                  color="tab:red", linewidth=2, marker="o", label="mean of the runs")
+        lowest, highest = min(map(min, costs)), max(map(max, costs))
+        if lowest > 0 and highest / lowest > 3:
+            axis.set_yscale("log")
+        axis.set_xticks(counts)
+        axis.set_xlabel("evaluation references K")
+        axis.set_title(f"{argument} on {experiment} ({len(studies)} runs)")
+        axis.grid(True, alpha=0.3)
+        axis.legend()
+    axes[0][0].set_ylabel("cost = -mean test reward of the chosen actor")
+    figure.suptitle("Best actor chosen by K evaluation references: each run (grey) and their mean")
+    out = os.path.join(out_dir, "best_actor.png")
+    save_figure(figure, out)
+    return out
+
+
 class Matrix:
     """A controller x column table of (mean, std) cells, as markdown and heatmap."""
 
@@ -339,7 +368,9 @@ def main():
         sections.append(study.markdown(figure))
     best_actor = best_actor_section(args.results)
     if best_actor:
-        sections.append(best_actor)
+        figure = plot_best_actor(args.results, args.output)
+        print(f"wrote {figure}")
+        sections.append(best_actor + f"\n![best actor by K]({os.path.basename(figure)})\n")
     write_atomically(os.path.join(args.output, "tables.md"), "\n".join(sections))
     write_atomically(os.path.join(args.output, "tables.json"), json.dumps(summary, indent=1) + "\n")
     print("\n".join(sections))

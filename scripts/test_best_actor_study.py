@@ -7,6 +7,7 @@ import unittest
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import best_actor_study  # noqa: E402
+import summarize_results  # noqa: E402
 from result_files import ResultFileError  # noqa: E402
 
 
@@ -47,6 +48,17 @@ class BestActorSectionTest(unittest.TestCase):
         self.assertAlmostEqual(best_actor_study.sign_test_p(11, 1), 13 / 4096)
         self.assertEqual(best_actor_study.sign_test_p(0, 0), 1.0)
         self.assertEqual(best_actor_study.sign_test_p(0, 4), 1.0)
+
+    def test_the_figure_is_a_png_beside_the_tables(self):
+        with tempfile.TemporaryDirectory() as results, tempfile.TemporaryDirectory() as out:
+            self.assertIsNone(summarize_results.plot_best_actor(results, out))
+            write_run(results, 0, [choice(1, 500, -0.1), choice(5, 500, -0.1)])
+            write_run(results, 1, [choice(1, 900, -0.5), choice(5, 700, -0.2)])
+            figure = summarize_results.plot_best_actor(results, out)
+            self.assertEqual(figure, os.path.join(out, "best_actor.png"))
+            with open(figure, "rb") as png:
+                self.assertEqual(png.read(8), b"\x89PNG\r\n\x1a\n")
+            self.assertEqual(os.listdir(out), ["best_actor.png"])  # no temporary file left
 
     def test_no_study_is_no_section(self):
         with tempfile.TemporaryDirectory() as results:
