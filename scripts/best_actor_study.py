@@ -26,7 +26,21 @@ def read_study(path):
         if not isinstance(choice, dict) or any(key not in choice for key in CHOICE_KEYS):
             raise ResultFileError(f"{path}: choices[{index}]: missing one of "
                                   f"{', '.join(CHOICE_KEYS)}")
+        for key in CHOICE_KEYS:
+            if isinstance(choice[key], bool) or not isinstance(choice[key], (int, float)):
+                raise ResultFileError(f"{path}: choices[{index}].{key}: not a number")
+    study["path"] = path
     return study
+
+
+def check_same_counts(studies):
+    """Every run of a row must hold the same K: the row's table pairs them."""
+    first = sorted(by_count(studies[0]))
+    for study in studies[1:]:
+        if sorted(by_count(study)) != first:
+            raise ResultFileError(f"{study['path']}: evaluation references "
+                                  f"{sorted(by_count(study))}, but {studies[0]['path']} has "
+                                  f"{first}")
 
 
 def study_rows(results):
@@ -39,6 +53,7 @@ def study_rows(results):
         rows.setdefault(key, []).append(read_study(path))
     for studies in rows.values():
         studies.sort(key=lambda s: s["run"])
+        check_same_counts(studies)
     return rows
 
 

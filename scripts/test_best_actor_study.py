@@ -64,6 +64,19 @@ class BestActorSectionTest(unittest.TestCase):
         with tempfile.TemporaryDirectory() as results:
             self.assertEqual(best_actor_study.best_actor_section(results), "")
 
+    def test_a_run_without_one_of_the_rows_counts_names_both_files(self):
+        with tempfile.TemporaryDirectory() as results:
+            first = write_run(results, 0, [choice(1, 500, -0.1), choice(5, 500, -0.1)])
+            second = write_run(results, 1, [choice(1, 900, -0.5)])
+            with self.assertRaisesRegex(ResultFileError, second + ".*\\[1\\].*" + first):
+                best_actor_study.best_actor_section(results)
+
+    def test_a_test_mean_that_is_not_a_number_names_its_field(self):
+        with tempfile.TemporaryDirectory() as results:
+            folder = write_run(results, 0, [choice(1, 500, "-0.1")])
+            with self.assertRaisesRegex(ResultFileError, folder + ".*choices\\[0\\].test_mean"):
+                best_actor_study.best_actor_section(results)
+
     def test_a_choice_without_its_test_mean_names_the_file(self):
         with tempfile.TemporaryDirectory() as results:
             bad = choice(1, 500, -0.1)
