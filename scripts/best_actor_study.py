@@ -73,8 +73,6 @@ def sign_test_p(better, worse):
 
 
 def paired(means, baseline):
-    if means is baseline:
-        return "-"
     better = sum(m > b for m, b in zip(means, baseline))
     worse = sum(m < b for m, b in zip(means, baseline))
     return f"{better} / {worse} (p = {sign_test_p(better, worse):.2g})"
@@ -91,8 +89,8 @@ def row_table(experiment, argument, studies):
              "|---|---:|---:|---:|---|---:|---:|---:|"]
     baseline = [by_count(s)[counts[0]]["test_mean"] for s in studies]
     for count in counts:
-        means = baseline if count == counts[0] else [by_count(s)[count]["test_mean"]
-                                                      for s in studies]
+        means = [by_count(s)[count]["test_mean"] for s in studies]
+        against_first = "-" if count == counts[0] else paired(means, baseline)
         worst = min(range(len(studies)), key=lambda i: means[i])
         changed = sum(by_count(s)[count]["best_episode"] != by_count(s)[counts[0]]["best_episode"]
                       for s in studies)
@@ -105,7 +103,7 @@ def row_table(experiment, argument, studies):
         spread = f"{sample_std(means):.3g}" if len(means) > 1 else "-"
         lines.append(f"| {count} | {statistics.fmean(means):.5g} | {spread} | "
                      f"{statistics.median(means):.5g} | run {studies[worst]['run']}: "
-                     f"{means[worst]:.5g} | {changed} | {paired(means, baseline)} | "
+                     f"{means[worst]:.5g} | {changed} | {against_first} | "
                      f"{statistics.fmean(cost):.2f} s "
                      f"({share:.2f} %) |")
     lines += ["", "| run | " + " | ".join(f"K = {c}: test (best episode)" for c in counts) + " |",

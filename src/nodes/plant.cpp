@@ -54,9 +54,7 @@ PlantNode::PlantNode(ros::NodeHandle& handle, ros::NodeHandle& private_handle,
 }
 
 void PlantNode::startEpisode(const EpisodeRequest& request) {
-  if (speeds_.getNumSubscribers() < expected_subscribers_)
-    throw PeersNotConnected(describeSubscribers(speeds_, expected_subscribers_));
-  if (torque_.getNumPublishers() < 1) throw PeersNotConnected(describePublishers(torque_, 1));
+  requireLockStepPeers(speeds_, expected_subscribers_, torque_);
   environment_.emplace(request.experiment.makeEnvironment());
   environment_->reset(request.reference);
   episode_ = request.episode;

@@ -4,7 +4,6 @@
 #include <boost/make_shared.hpp>
 
 #include "ppo_tracking/ReferenceHorizon.h"
-#include "ppo_tracking/nodes/peer_connections.hpp"
 
 namespace ppo_tracking::nodes {
 
@@ -23,9 +22,7 @@ ReferenceNode::ReferenceNode(ros::NodeHandle& handle, ros::NodeHandle& private_h
              [this](const EpisodeRequest& request) { startEpisode(request); }) {}
 
 void ReferenceNode::startEpisode(const EpisodeRequest& request) {
-  if (horizon_publisher_.getNumSubscribers() < expected_subscribers_)
-    throw PeersNotConnected(describeSubscribers(horizon_publisher_, expected_subscribers_));
-  if (speeds_.getNumPublishers() < 1) throw PeersNotConnected(describePublishers(speeds_, 1));
+  requireLockStepPeers(horizon_publisher_, expected_subscribers_, speeds_);
   reference_ = request.reference;
   reference_class_ = request.experiment.referenceClass().name();
   episode_ = request.episode;

@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "ppo_tracking/io/config_section.hpp"
+#include "ppo_tracking/nodes/peer_connections.hpp"
 
 namespace ppo_tracking::nodes {
 
@@ -21,6 +22,13 @@ bool isExperimentName(const std::string& name) {
 }
 
 }  // namespace
+
+void requireLockStepPeers(const ros::Publisher& output, std::uint32_t subscribers,
+                          const ros::Subscriber& input) {
+  if (output.getNumSubscribers() < subscribers)
+    throw PeersNotConnected(describeSubscribers(output, subscribers));
+  if (input.getNumPublishers() < 1) throw PeersNotConnected(describePublishers(input, 1));
+}
 
 ResetEpisodeServer::ResetEpisodeServer(ros::NodeHandle& private_handle,
                                        const ParameterReader& parameters,

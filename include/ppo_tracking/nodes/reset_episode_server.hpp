@@ -1,7 +1,9 @@
 #pragma once
 
 #include <ros/node_handle.h>
+#include <ros/publisher.h>
 #include <ros/service_server.h>
+#include <ros/subscriber.h>
 
 #include <cstdint>
 #include <functional>
@@ -35,6 +37,11 @@ class PeersNotConnected : public ResetRefused {
   explicit PeersNotConnected(const std::string& message)
       : ResetRefused("peers not connected", message) {}
 };
+
+// Throws PeersNotConnected unless `output` has `subscribers` subscribers and
+// `input` a publisher: the check of a node at its reset, without waiting.
+void requireLockStepPeers(const ros::Publisher& output, std::uint32_t subscribers,
+                          const ros::Subscriber& input);
 
 // What a valid ResetEpisode request asks for.
 struct EpisodeRequest {
