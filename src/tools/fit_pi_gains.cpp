@@ -21,11 +21,12 @@ int main(int argc, char** argv) {
     if (o.error_reference == "next") form.error_reference = PiErrorReference::Next;
     form.conditional_integration = o.conditional_integration;
     const PiGainFit fit(experiment, config, form);
-    std::printf("fit_pi_gains: experiment %s, %s, %d training references, grid %dx%d%s\n",
-                experiment.name().c_str(), form.name().c_str(),
-                experiment.config().training_references, config.proportional_points,
-                config.integral_points, config.nonnegative_integral ? ", K_I >= 0" : "");
-    const PiFitResult result = fit.fit();
+    std::printf(
+        "fit_pi_gains: experiment %s, %s, %d training references, grid %dx%d on %d thread(s)%s\n",
+        experiment.name().c_str(), form.name().c_str(), experiment.config().training_references,
+        config.proportional_points, config.integral_points, o.jobs,
+        config.nonnegative_integral ? ", K_I >= 0" : "");
+    const PiFitResult result = fit.fit(o.jobs);
     std::printf("grid optimum:  K_P = %.4f  K_I = %.4f  cost = %.9g  (%.2f s)\n",
                 result.grid_gains.proportional, result.grid_gains.integral, result.grid_cost,
                 result.grid_seconds);

@@ -42,7 +42,9 @@ struct PiFitResult {
 // ones PPO trains on: a grid search to avoid local minima, then Ceres' LBFGS
 // with automatic derivatives through the simulated episodes. With
 // nonnegative_integral, an optimum at K_I < 0 is replaced by the best K_P at
-// K_I = 0 (the constrained optimum when the cost is convex there).
+// K_I = 0 (the constrained optimum when the cost is convex there). The grid's
+// points are costed on `threads` threads; the result is the same for any
+// thread count, bit for bit.
 class PiGainFit {
  public:
   PiGainFit(const Experiment& experiment, PiFitConfig config, PiForm form = {});
@@ -51,7 +53,7 @@ class PiGainFit {
   // d cost / d (K_P, K_I)
   std::vector<double> gradient(const PiGains& gains) const;
 
-  PiFitResult fit() const;
+  PiFitResult fit(int threads = 1) const;
 
  private:
   const Experiment& experiment_;

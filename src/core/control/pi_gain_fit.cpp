@@ -6,10 +6,14 @@
 
 #include <ceres/ceres.h>
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <future>
 #include <limits>
 #include <memory>
+#include <stdexcept>
+#include <string>
 #include <type_traits>
 
 #include "ppo_tracking/io/config_section.hpp"
@@ -163,6 +167,42 @@ ceres::GradientProblemSolver::Summary minimise(ceres::FirstOrderFunction* cost, 
   return summary;
 }
 
+// value(0), ..., value(count - 1) on `threads` threads. Each index is
+// evaluated once, by whichever thread takes it, so the values do not depend
+// on the thread count. The first exception stops the remaining indices.
+template <typename Value>
+std::vector<double> evaluateAll(int count, int threads, const Value& value) {
+  std::vector<double> values(count);
+  std::atomic<int> next{0};
+  const auto work = [&] {
+    for (int k; (k = next++) < count;) {
+      try {
+        values[k] = value(k);
+      } catch (...) {
+        next = count;
+        throw;
+      }
+    }
+  };
+  std::vector<std::future<void>> helpers;
+  for (int t = 1; t < threads; ++t) helpers.push_back(std::async(std::launch::async, work));
+  std::exception_ptr error;
+  try {
+    work();
+  } catch (...) {
+    error = std::current_exception();
+  }
+  for (auto& helper : helpers) {
+    try {
+      helper.get();
+    } catch (...) {
+      if (!error) error = std::current_exception();
+    }
+  }
+  if (error) std::rethrow_exception(error);
+  return values;
+}
+
 double secondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
@@ -195,22 +235,29 @@ std::vector<double> PiGainFit::gradient(const PiGains& gains) const {
   return g;
 }
 
-PiFitResult PiGainFit::fit() const {
+PiFitResult PiGainFit::fit(int threads) const {
+  if (threads < 1)
+    throw std::invalid_argument("PiGainFit::fit: threads " + std::to_string(threads) +
+                                " (expected at least 1)");
   PiFitResult result;
   const auto grid_start = std::chrono::steady_clock::now();
+  const int columns = config_.integral_points;
+  const auto point = [&](int k) {
+    const int i = k / columns;
+    const int j = k % columns;
+    return PiGains{
+        config_.proportional_min + (config_.proportional_max - config_.proportional_min) * i /
+                                       (config_.proportional_points - 1),
+        config_.integral_min + (config_.integral_max - config_.integral_min) * j / (columns - 1)};
+  };
+  const std::vector<double> costs = evaluateAll(config_.proportional_points * columns, threads,
+                                                [&](int k) { return cost(point(k)); });
+  // The first minimum in (K_P, K_I) order, whatever the thread count.
   result.grid_cost = std::numeric_limits<double>::infinity();
-  for (int i = 0; i < config_.proportional_points; ++i) {
-    for (int j = 0; j < config_.integral_points; ++j) {
-      const PiGains candidate{
-          config_.proportional_min + (config_.proportional_max - config_.proportional_min) * i /
-                                         (config_.proportional_points - 1),
-          config_.integral_min +
-              (config_.integral_max - config_.integral_min) * j / (config_.integral_points - 1)};
-      const double c = cost(candidate);
-      if (c < result.grid_cost) {
-        result.grid_cost = c;
-        result.grid_gains = candidate;
-      }
+  for (std::size_t k = 0; k < costs.size(); ++k) {
+    if (costs[k] < result.grid_cost) {
+      result.grid_cost = costs[k];
+      result.grid_gains = point(static_cast<int>(k));
     }
   }
   result.grid_seconds = secondsSince(grid_start);

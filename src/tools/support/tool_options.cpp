@@ -1,7 +1,9 @@
 #include "tool_options.hpp"
 
+#include <algorithm>
 #include <set>
 #include <stdexcept>
+#include <thread>
 
 #include "command_line.hpp"
 #include "ppo_tracking/control/argument.hpp"
@@ -39,6 +41,10 @@ void declareControllerRows(CLI::App& app, ControllerRowOptions& o, const std::st
 
 }  // namespace
 
+int defaultJobs() {
+  return std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1, kMaxJobs);
+}
+
 void declareOptions(CLI::App& app, FitPiGainsOptions& o) {
   app.description(
       "Grid search over (K_P, K_I), then Ceres LBFGS, minimising the mean cost over the "
@@ -58,6 +64,11 @@ void declareOptions(CLI::App& app, FitPiGainsOptions& o) {
                "lower");
   app.add_flag("--nonnegative-integral", o.nonnegative_integral, "constrain K_I >= 0");
   app.add_flag("--quiet", o.quiet, "print the result only, not Ceres' full report");
+  app.add_option("--jobs", o.jobs,
+                 "threads costing the grid's points (the gains do not depend on it), at most " +
+                     std::to_string(kMaxJobs))
+      ->capture_default_str()
+      ->check(CLI::Range(1, kMaxJobs));
 }
 
 void declareOptions(CLI::App& app, EvaluateOptions& o) {

@@ -12,6 +12,9 @@ namespace ppo_tracking {
 // The options of each tool, declared on its CLI::App with help text and
 // default (shown by --help).
 
+// The machine's hardware threads, 1 to kMaxJobs.
+int defaultJobs();
+
 struct FitPiGainsOptions {
   std::string experiment = "smooth";
   std::string config_dir;
@@ -20,6 +23,7 @@ struct FitPiGainsOptions {
   bool conditional_integration = false;
   bool nonnegative_integral = false;
   bool quiet = false;
+  int jobs = defaultJobs();
 };
 void declareOptions(CLI::App& app, FitPiGainsOptions& options);
 

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
 
 #include "../test_config_dir.hpp"
 #include "ppo_tracking/control/pi_gain_fit.hpp"
@@ -149,6 +150,35 @@ TEST(PiGainFit, NextFormFitsThePapersGainAndTheBoundKeepsTheIntegralNonNegative)
   EXPECT_EQ(next.gains.form.error_reference, PiErrorReference::Next);
   EXPECT_NEAR(next.gains.proportional, 18.53, 0.5);  // the paper's gain on discontinuities
   EXPECT_LT(next.cost, free.cost);
+}
+
+TEST(PiGainFit, TheThreadCountDoesNotChangeTheFit) {
+  // The compliant plant's cost is simulated, with measurement noise; the
+  // rigid plant's has exact gradients. 7 threads share 5x4 points unevenly.
+  for (const char* name : {"compliant_discontinuities", "discontinuities"}) {
+    const Experiment experiment = smallExperiment(name, 3);
+    PiFitConfig grid;
+    grid.proportional_points = 5;
+    grid.integral_points = 4;
+    grid.max_iterations = 20;
+    const PiGainFit fit(experiment, grid);
+    const PiFitResult serial = fit.fit(1);
+    for (const int threads : {2, 7}) {
+      const PiFitResult parallel = fit.fit(threads);
+      EXPECT_EQ(parallel.grid_gains.proportional, serial.grid_gains.proportional) << name;
+      EXPECT_EQ(parallel.grid_gains.integral, serial.grid_gains.integral) << name;
+      EXPECT_EQ(parallel.grid_cost, serial.grid_cost) << name;
+      EXPECT_EQ(parallel.gains.proportional, serial.gains.proportional) << name;
+      EXPECT_EQ(parallel.gains.integral, serial.gains.integral) << name;
+      EXPECT_EQ(parallel.cost, serial.cost) << name;
+    }
+    // The grid's best point is its cheapest one.
+    EXPECT_EQ(fit.cost(serial.grid_gains), serial.grid_cost) << name;
+    for (int i = 0; i < grid.proportional_points; ++i)
+      for (int j = 0; j < grid.integral_points; ++j)
+        EXPECT_LE(serial.grid_cost, fit.cost({40.0 * i / 4, 40.0 * j / 3})) << name;
+    EXPECT_THROW(fit.fit(0), std::invalid_argument);
+  }
 }
 
 }  // namespace

@@ -35,11 +35,15 @@ TEST(CommandLine, DefaultsAndValues) {
   EXPECT_EQ(defaults.experiment, "smooth");
   EXPECT_EQ(defaults.output, "");
   EXPECT_FALSE(defaults.quiet);
-  const FitPiGainsOptions given =
-      parsed<FitPiGainsOptions>({"--experiment", "a/b.yaml", "--output=g.yaml", "--quiet"});
+  EXPECT_EQ(defaults.jobs, defaultJobs());
+  EXPECT_GE(defaultJobs(), 1);
+  EXPECT_LE(defaultJobs(), kMaxJobs);
+  const FitPiGainsOptions given = parsed<FitPiGainsOptions>(
+      {"--experiment", "a/b.yaml", "--output=g.yaml", "--quiet", "--jobs", "3"});
   EXPECT_EQ(given.experiment, "a/b.yaml");
   EXPECT_EQ(given.output, "g.yaml");
   EXPECT_TRUE(given.quiet);
+  EXPECT_EQ(given.jobs, 3);
   const TrainOptions train = parsed<TrainOptions>({"--first-run", "3", "--jobs", "2"});
   EXPECT_EQ(train.first_run, 3);
   EXPECT_EQ(train.jobs, 2);
@@ -84,6 +88,8 @@ TEST(CommandLine, SizesAreCheckedAgainstTheirStatedLimits) {
   EXPECT_EQ(parseError<TrainOptions>({"--jobs", "100000"}),
             "--jobs: Value 100000 not in range 1 to " + std::to_string(kMaxJobs));
   EXPECT_EQ(parsed<TrainOptions>({"--jobs", std::to_string(kMaxJobs).c_str()}).jobs, kMaxJobs);
+  EXPECT_EQ(parseError<FitPiGainsOptions>({"--jobs", "0"}),
+            "--jobs: Value 0 not in range 1 to " + std::to_string(kMaxJobs));
   EXPECT_NE(parseError<TrainOptions>({"--episodes", "0"}).find("not in range 1 to 100000000"),
             std::string::npos);
   EXPECT_NE(parseError<TrainOptions>({"--evaluation-references", "1000000000"})
