@@ -62,6 +62,9 @@ struct RunSummary {
   int best_episode = 0;
   double best_evaluation = 0.0;
   double seconds = 0.0;
+  // dispatchTarget() of the process that finished the run: the float
+  // kernels its last episodes and its test ran on.
+  std::string dispatch_target;
   std::vector<double> test_rewards;
 };
 

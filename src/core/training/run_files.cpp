@@ -97,6 +97,7 @@ void writeRunSummary(const std::string& path, const RunSummary& s) {
   json["epochs"] = s.epochs;
   json["untrained_evaluation_reward"] = s.untrained_evaluation;
   json["seconds"] = s.seconds;
+  json["dispatch_target"] = s.dispatch_target;
   putBestActor(json, s.best_episode, s.best_evaluation, s.test_rewards);
   writeFileAtomically(path, jsonText(json));
 }

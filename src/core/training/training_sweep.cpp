@@ -13,6 +13,7 @@
 #include "ppo_tracking/experiment.hpp"
 #include "ppo_tracking/io/atomic_file.hpp"
 #include "ppo_tracking/io/config_section.hpp"
+#include "ppo_tracking/ppo/dispatch_target.hpp"
 #include "ppo_tracking/reference/reference_classes.hpp"
 #include "ppo_tracking/training/run_files.hpp"
 #include "ppo_tracking/training/training_run.hpp"
@@ -212,6 +213,7 @@ void trainRun(const TrainingJob& job, const SweepOptions& options,
   summary.best_evaluation = run.bestEvaluation();
   summary.test_rewards = player.test_rewards(run);
   summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  summary.dispatch_target = dispatchTarget();
   writeRunSummary(files.test(), summary);
   std::filesystem::remove(files.checkpoint());
 }

@@ -34,11 +34,14 @@ TEST(JsonOutput, NumbersReadBackExactlyAndNonFiniteBecomeNull) {
   summary.experiment = "smooth";
   summary.argument = "RPPO1";
   summary.untrained_evaluation = std::numeric_limits<double>::quiet_NaN();
+  summary.dispatch_target = "avx2/hsw";
   summary.test_rewards = {-2.0};
   writeRunSummary(dir.path("test.json"), summary);
   const std::string written = fileText(dir.path("test.json"));
   EXPECT_NE(written.find("\"untrained_evaluation_reward\": null, "), std::string::npos) << written;
-  EXPECT_NE(written.find("\"seconds\": 0.0, "), std::string::npos) << written;
+  EXPECT_NE(written.find("\"seconds\": 0.0, \"dispatch_target\": \"avx2/hsw\", "),
+            std::string::npos)
+      << written;
   EXPECT_TRUE(nlohmann::json::parse(written)["untrained_evaluation_reward"].is_null());
 }
 

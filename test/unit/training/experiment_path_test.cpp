@@ -8,6 +8,7 @@
 #include "../test_config_dir.hpp"
 #include "ppo_tracking/io/atomic_file.hpp"
 #include "ppo_tracking/io/config_section.hpp"
+#include "ppo_tracking/ppo/dispatch_target.hpp"
 #include "ppo_tracking/training/run_files.hpp"
 #include "ppo_tracking/training/training_sweep.hpp"
 
@@ -36,6 +37,8 @@ TEST(ExperimentPath, TrainsIntoTheFolderOfItsName) {
   const RunFiles files(runDirectory(options.results_dir, "my_profile", "RPPO1", 0));
   ASSERT_TRUE(files.finished()) << files.test();
   EXPECT_NE(fileText(files.test()).find("\"experiment\": \"my_profile\""), std::string::npos);
+  EXPECT_NE(fileText(files.test()).find("\"dispatch_target\": \"" + dispatchTarget() + "\""),
+            std::string::npos);
   EXPECT_NE(fileText(files.config()).find("name: my_profile"), std::string::npos);
   EXPECT_NE(fileText(files.curve()).find("\n2,"), std::string::npos) << fileText(files.curve());
 }
