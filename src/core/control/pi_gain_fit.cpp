@@ -184,22 +184,11 @@ std::vector<double> evaluateAll(int count, int threads, const Value& value) {
       }
     }
   };
-  std::vector<std::future<void>> helpers;
-  for (int t = 1; t < threads; ++t) helpers.push_back(std::async(std::launch::async, work));
-  std::exception_ptr error;
-  try {
-    work();
-  } catch (...) {
-    error = std::current_exception();
-  }
-  for (auto& helper : helpers) {
-    try {
-      helper.get();
-    } catch (...) {
-      if (!error) error = std::current_exception();
-    }
-  }
-  if (error) std::rethrow_exception(error);
+  // A throwing worker's get() rethrows; the other futures wait for their
+  // workers as they are destroyed.
+  std::vector<std::future<void>> workers;
+  for (int t = 0; t < threads; ++t) workers.push_back(std::async(std::launch::async, work));
+  for (auto& worker : workers) worker.get();
   return values;
 }
 
