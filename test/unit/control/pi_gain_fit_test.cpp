@@ -1,11 +1,14 @@
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 
 #include "../test_config_dir.hpp"
 #include "ppo_tracking/control/pi_gain_fit.hpp"
 #include "ppo_tracking/evaluation/evaluation.hpp"
+#include "ppo_tracking/plant/drive_train_plant.hpp"
 
 namespace ppo_tracking {
 namespace {
@@ -178,6 +181,76 @@ TEST(PiGainFit, TheThreadCountDoesNotChangeTheFit) {
       for (int j = 0; j < grid.integral_points; ++j)
         EXPECT_LE(serial.grid_cost, fit.cost({40.0 * i / 4, 40.0 * j / 3})) << name;
     EXPECT_THROW(fit.fit(0), std::invalid_argument);
+  }
+}
+
+// The rigid drive train, simulated, whose step throws once, when a count
+// shared by all its copies reaches zero: a grid cost that fails in one worker
+// while the others could go on.
+class CountdownPlant : public DriveTrainPlant {
+ public:
+  CountdownPlant(const DriveTrainParameters& parameters, const LagOptions& lag,
+                 std::shared_ptr<std::atomic<long>> steps_left)
+      : DriveTrainPlant(parameters, lag), steps_left_(std::move(steps_left)) {}
+
+  std::unique_ptr<PlantModel> clone() const override {
+    return std::make_unique<CountdownPlant>(*this);
+  }
+  AppliedTorques advance(double requested_capacity) override {
+    if (--*steps_left_ == 0) throw std::runtime_error("step count reached");
+    return DriveTrainPlant::advance(requested_capacity);
+  }
+
+ private:
+  std::shared_ptr<std::atomic<long>> steps_left_;
+};
+
+class CountdownFactory : public PlantFactory {
+ public:
+  CountdownFactory(const DriveTrainParameters& parameters,
+                   std::shared_ptr<std::atomic<long>> steps_left)
+      : parameters_(parameters), steps_left_(std::move(steps_left)) {}
+
+  std::unique_ptr<PlantModel> make(const LagOptions& lag,
+                                   const PlantDisturbance& disturbance) const override {
+    return std::make_unique<CountdownPlant>(disturbedPlant(parameters_, disturbance), lag,
+                                            steps_left_);
+  }
+  bool isRigidModel() const override { return false; }
+
+ private:
+  DriveTrainParameters parameters_;
+  std::shared_ptr<std::atomic<long>> steps_left_;
+};
+
+TEST(PiGainFit, AWorkersErrorReachesTheCallerAndStopsTheGrid) {
+  const std::string dir = testing::configDir();
+  ExperimentConfig config = loadExperimentConfig(dir + "/experiments/smooth.yaml");
+  config.training_references = 2;
+  PlantConfig plant = loadPlantConfig(dir + "/plant.yaml");
+  const auto steps_left = std::make_shared<std::atomic<long>>(0);
+  plant.model = std::make_shared<CountdownFactory>(plant.drive_train, steps_left);
+  const Experiment experiment(plant, config);
+  PiFitConfig grid;
+  grid.proportional_points = 10;
+  grid.integral_points = 10;
+  const PiGainFit fit(experiment, grid);
+
+  *steps_left = 1L << 40;
+  fit.cost({1.0, 1.0});
+  const long point_steps = (1L << 40) - *steps_left;
+  ASSERT_GT(point_steps, 0);
+  for (const int threads : {1, 2, 7}) {
+    // The count is reached in the grid's fourth point.
+    *steps_left = 3 * point_steps + point_steps / 2;
+    try {
+      fit.fit(threads);
+      ADD_FAILURE() << threads << " thread(s): the fit did not throw";
+    } catch (const std::runtime_error& error) {
+      EXPECT_STREQ(error.what(), "step count reached") << threads << " thread(s)";
+    }
+    // The other workers finish the point they hold and take no further one.
+    EXPECT_LE(-*steps_left, (threads - 1) * point_steps) << threads << " thread(s)";
   }
 }
 
