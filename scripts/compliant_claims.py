@@ -40,7 +40,7 @@ def compliant_claims_section(summary, results):
              f"Criteria as for the paper's claims: a row beats another when its mean is higher "
              f"and the per-run means separate (one-sided exact Mann-Whitney on run means, "
              f"p < {SIGNIFICANCE}; against a deterministic row, PI or an oracle, every run "
-             f"better); \"about ten-fold\" from {TEN_FOLD_THRESHOLD:g}x. oracle<N> is the "
+             f"on the right side of it); \"about ten-fold\" from {TEN_FOLD_THRESHOLD:g}x. oracle<N> is the "
              f"preview oracle on the paper's rigid model (the mismatched design); "
              f"true_oracle<N>_hold{TRUE_ORACLE_HOLD} optimises on the true plant. Divergence "
              f"as for the paper's GPPO1: a 20-episode mean training reward after episode 500 "

@@ -26,18 +26,23 @@ def _compare(rows, better, worse):
     if not a or not b:
         return None
     mean_a, mean_b = mean_std(a["rewards"])[0], mean_std(b["rewards"])[0]
-    deterministic = b["deterministic"]
-    if deterministic:
-        wins = sum(m > mean_b for m in a["run_means"])
-        p = float("nan")
-        runs = f"{wins}/{len(a['run_means'])} runs better than {worse}"
+    # A deterministic row has one value: the other row's runs are each
+    # compared with it (a rank test on one value can never separate).
+    deterministic = a["deterministic"] or b["deterministic"]
+    p = float("nan")
+    if b["deterministic"]:
+        wins, total = sum(m > mean_b for m in a["run_means"]), len(a["run_means"])
+        runs = f"{wins}/{total} runs better than {worse}"
+    elif a["deterministic"]:
+        wins, total = sum(m < mean_a for m in b["run_means"]), len(b["run_means"])
+        runs = f"{wins}/{total} runs worse than {better}"
     else:
         _, p = mann_whitney_greater(a["run_means"], b["run_means"])
         runs = f"{a['runs']} vs {b['runs']} runs, one-sided Mann-Whitney p = {p:.2g}"
     return {"better": better, "worse": worse, "mean_better": mean_a, "mean_worse": mean_b,
             "fold": mean_b / mean_a if mean_a != 0 else float("inf"), "p": p,
             "deterministic": deterministic,
-            "all_runs_better": deterministic and wins == len(a["run_means"]), "runs": runs}
+            "all_runs_better": deterministic and wins == total, "runs": runs}
 
 
 def _verdict(evidence, fold_threshold=None):

@@ -52,9 +52,20 @@ class CompliantClaimsTest(unittest.TestCase):
             row("RPPO1", [-3.0, -3.1, -3.2, -3.3]), row("RPPO3", [-1.0, -1.1, -1.2, -1.3]),
             reference("true_oracle3_hold10", -0.8)]})
         self.assertIn("**holds**", line(text, "more preview helps", "compliant_smooth: RPPO3"))
-        self.assertIn("true_oracle3_hold10 -0.8 vs RPPO3 -1.15", line(
-            text, "the true-model oracle beats preview PPO (the gap left)",
-            "compliant_smooth: true_oracle3_hold10"))
+        gap = line(text, "the true-model oracle beats preview PPO (the gap left)",
+                   "compliant_smooth: true_oracle3_hold10")
+        self.assertIn("true_oracle3_hold10 -0.8 vs RPPO3 -1.15", gap)
+        # The oracle's one value against each run, not a rank test on it.
+        self.assertIn("4/4 runs worse than true_oracle3_hold10", gap)
+        self.assertIn("**holds**", gap)
+
+    def test_a_run_past_the_true_oracle_leaves_it_better_on_average_only(self):
+        text = section({"compliant_discontinuities": [
+            row("RPPO5", [-5.0, -30.0, -40.0]), reference("true_oracle5_hold10", -6.6)]})
+        gap = line(text, "the true-model oracle beats preview PPO (the gap left)",
+                   "compliant_discontinuities: true_oracle5_hold10")
+        self.assertIn("2/3 runs worse than true_oracle5_hold10", gap)
+        self.assertIn("better on average, not in every run", gap)
 
     def test_the_robust_row_is_compared_with_the_nominal_one(self):
         text = section({
