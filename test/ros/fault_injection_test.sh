@@ -114,7 +114,8 @@ kill -STOP "$stopped"
 ended stopped_plant
 kill -CONT "$stopped" 2>/dev/null || true
 stopped=
-named_error stopped_plant "did not end within 3"
+# Stopped mid-episode or while it answers the reset: either wait ends at the timeout.
+named_error stopped_plant "did not \(end\|answer\) within 3"
 
 graph killed_plant 5 relay:=ShaftSpeeds plant:=external
 wait_kept killed_plant 1

@@ -5,6 +5,8 @@
 #include <ros/transport_hints.h>
 
 #include <chrono>
+#include <condition_variable>
+#include <memory>
 #include <numeric>
 #include <thread>
 
@@ -13,6 +15,44 @@
 #include "ppo_tracking/plant/reward.hpp"
 
 namespace ppo_tracking::nodes {
+
+namespace {
+
+// ros::ServiceClient::call has no timeout, and a stopped peer (SIGSTOP)
+// keeps its connection open: the call runs on its own thread, and one that
+// does not answer within `timeout` is left to end with roscpp's shutdown.
+bool callWithin(ros::ServiceClient service, ResetEpisode& reset, ros::WallDuration timeout) {
+  struct Call {
+    std::mutex mutex;
+    std::condition_variable answered;
+    bool done = false;
+    bool ok = false;
+    ResetEpisode reset;
+  };
+  auto call = std::make_shared<Call>();
+  call->reset = reset;
+  std::thread caller([call, service]() mutable {
+    const bool ok = service.call(call->reset);
+    std::lock_guard<std::mutex> lock(call->mutex);
+    call->ok = ok;
+    call->done = true;
+    call->answered.notify_one();
+  });
+  std::unique_lock<std::mutex> lock(call->mutex);
+  if (!call->answered.wait_for(lock, std::chrono::duration<double>(timeout.toSec()),
+                               [&] { return call->done; })) {
+    lock.unlock();
+    caller.detach();
+    throw EpisodeError(service.getService() + " did not answer within " +
+                       std::to_string(timeout.toSec()) + " s");
+  }
+  lock.unlock();
+  caller.join();
+  reset = call->reset;
+  return call->ok;
+}
+
+}  // namespace
 
 double episodicReward(const PlayedEpisode& episode) {
   return std::accumulate(episode.rewards.begin(), episode.rewards.end(), 0.0);
@@ -59,7 +99,8 @@ ResetEpisode::Response EpisodeClient::reset(ros::ServiceClient& service, const E
   reset.request.initial_input_speed = reference.initial_input_speed;
   const ros::WallTime deadline = ros::WallTime::now() + peer_timeout_;
   for (;;) {
-    if (!service.call(reset)) throw EpisodeError("call of " + service.getService() + " failed");
+    if (!callWithin(service, reset, episode_timeout_))
+      throw EpisodeError("call of " + service.getService() + " failed");
     if (reset.response.ok || !reset.response.retry || ros::WallTime::now() > deadline) break;
     {
       std::lock_guard<std::mutex> lock(mutex_);
